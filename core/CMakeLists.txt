@@ -1,0 +1,14 @@
+# The portable core: no platform includes (no GL, GLFW, emscripten, <filesystem>).
+# kgp_base has no dependencies (Box2D's trig hooks link against it); kgp_core is the rest.
+
+file(GLOB KGP_BASE_SOURCES CONFIGURE_DEPENDS base/*.cpp)
+add_library(kgp_base STATIC ${KGP_BASE_SOURCES})
+target_include_directories(kgp_base PUBLIC "${CMAKE_SOURCE_DIR}")
+target_link_libraries(kgp_base PUBLIC kgp_header_deps)
+target_compile_options(kgp_base PRIVATE ${KGP_WARNINGS})
+
+# One folder per module; each adds its sources with a glob so modules can grow independently.
+file(GLOB KGP_CORE_SOURCES CONFIGURE_DEPENDS sim/*.cpp expr/*.cpp gp/*.cpp exp/*.cpp)
+add_library(kgp_core STATIC ${KGP_CORE_SOURCES})
+target_link_libraries(kgp_core PUBLIC kgp_base box2d)
+target_compile_options(kgp_core PRIVATE ${KGP_WARNINGS})

@@ -1,0 +1,290 @@
+#include "core/base/json.h"
+
+#include <cmath>
+
+namespace kgp::base {
+namespace {
+
+// Offset of the first bracket that opens level kMaxJsonDepth + 1, or npos.
+std::size_t FindTooDeep(std::string_view text) {
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+      continue;
+    }
+    if (c == '"') inString = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
+}
+
+// nlohmann's messages read "[json.exception.parse_error.101] parse error at line 1, column 5:
+// syntax error while parsing value - invalid literal; last read: 'tru'"; keep what follows the
+// position, since we print our own.
+std::string CleanParseMessage(const std::string& what) {
+  std::size_t colon = what.find(": ");
+  std::string msg = colon == std::string::npos ? what : what.substr(colon + 2);
+  const std::string_view prefix = "syntax error while parsing ";
+  if (msg.rfind(prefix, 0) == 0) msg = "invalid JSON: expected " + msg.substr(prefix.size());
+  return msg;
+}
+
+// The parser stops after the character that gave it away; for a bad literal ("tru", "1.2.3")
+// that may be the whitespace after it. Point at the start of the offending token instead.
+std::size_t TokenStart(std::string_view text, std::size_t offset) {
+  auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  auto isWord = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' ||
+           c == '+';
+  };
+  if (offset >= text.size()) return offset;
+  while (offset > 0 && isSpace(text[offset])) --offset;
+  while (offset > 0 && isWord(text[offset]) && isWord(text[offset - 1])) --offset;
+  return offset;
+}
+
+class SaxBuilder {
+ public:
+  explicit SaxBuilder(Json* root) : dom_(*root, false) {}
+  bool null() { return dom_.null(); }
+  bool boolean(bool v) { return dom_.boolean(v); }
+  bool number_integer(Json::number_integer_t v) { return dom_.number_integer(v); }
+  bool number_unsigned(Json::number_unsigned_t v) { return dom_.number_unsigned(v); }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) { return dom_.number_float(v, s); }
+  bool string(Json::string_t& v) { return dom_.string(v); }
+  bool binary(Json::binary_t& v) { return dom_.binary(v); }
+  bool start_object(std::size_t n) { return dom_.start_object(n); }
+  bool key(Json::string_t& v) { return dom_.key(v); }
+  bool end_object() { return dom_.end_object(); }
+  bool start_array(std::size_t n) { return dom_.start_array(n); }
+  bool end_array() { return dom_.end_array(); }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
+    failed = true;
+    errorOffset = position > 0 ? position - 1 : 0;  // the last character read
+    message = CleanParseMessage(ex.what());
+    return false;
+  }
+
+  bool failed = false;
+  std::size_t errorOffset = 0;
+  std::string message;
+
+ private:
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+};
+
+}  // namespace
+
+bool ParseJson(std::string_view text, Json* out, Diagnostics* errors) {
+  Diagnostic d;
+  std::size_t deep = FindTooDeep(text);
+  if (deep != std::string_view::npos) {
+    LineColumnAt(text, deep, &d.line, &d.column);
+    d.message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+    errors->push_back(d);
+    return false;
+  }
+  Json result;
+  SaxBuilder sax(&result);
+  bool ok = Json::sax_parse(text.begin(), text.end(), &sax, nlohmann::detail::input_format_t::json, true);
+  if (!ok || sax.failed) {
+    LineColumnAt(text, TokenStart(text, sax.errorOffset), &d.line, &d.column);
+    d.message = sax.failed ? sax.message : "invalid JSON";
+    errors->push_back(d);
+    return false;
+  }
+  *out = std::move(result);
+  return true;
+}
+
+std::string DumpJson(const Json& value) { return value.dump(2) + "\n"; }
+
+std::string JoinPath(std::string_view parent, std::string_view key) {
+  std::string out(parent);
+  out += '/';
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string JoinPath(std::string_view parent, std::size_t index) {
+  return std::string(parent) + '/' + std::to_string(index);
+}
+
+std::string_view JsonTypeName(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::binary: return "binary data";
+    case Json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+ObjectReader::ObjectReader(const Json& value, std::string path, Diagnostics* errors, UnknownKeys unknown)
+    : value_(value), path_(std::move(path)), errors_(errors), unknown_(unknown) {
+  if (!value_.is_object()) {
+    Error("", "expected an object, found " + std::string(JsonTypeName(value_)));
+    ok_ = false;
+  }
+}
+
+ObjectReader::~ObjectReader() { Finish(); }
+
+bool ObjectReader::Has(std::string_view key) const {
+  return ok_ && value_.find(std::string(key)) != value_.end();
+}
+
+const Json* ObjectReader::Get(std::string_view key) {
+  if (!ok_) return nullptr;
+  seen_.emplace(key);
+  auto it = value_.find(std::string(key));
+  return it == value_.end() ? nullptr : &*it;
+}
+
+bool ObjectReader::Require(std::string_view key) {
+  if (Has(key)) return true;
+  if (ok_) Error("", "missing required key '" + std::string(key) + "'");
+  return false;
+}
+
+void ObjectReader::Error(std::string_view key, std::string message) {
+  Diagnostic d;
+  d.path = key.empty() ? (path_.empty() ? "/" : path_) : PathOf(key);
+  d.message = std::move(message);
+  errors_->push_back(std::move(d));
+}
+
+static std::string Num(double v) {
+  Json j = v;
+  return j.dump();
+}
+
+bool ObjectReader::Number(std::string_view key, double* out, double min, double max) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_number()) {
+    Error(key, "expected a number, found " + std::string(JsonTypeName(*v)));
+    return false;
+  }
+  double x = v->get<double>();
+  if (!std::isfinite(x) || x < min || x > max) {
+    Error(key, "value " + Num(x) + " is out of range [" + Num(min) + ", " + Num(max) + "]");
+    return false;
+  }
+  *out = x;
+  return true;
+}
+
+bool ObjectReader::Int(std::string_view key, int* out, int min, int max) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_number_integer()) {
+    Error(key, "expected an integer, found " + std::string(v->is_number() ? "a fraction" : JsonTypeName(*v)));
+    return false;
+  }
+  bool inRange = v->is_number_unsigned()
+                     ? v->get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
+                           static_cast<std::int64_t>(v->get<std::uint64_t>()) >= min
+                     : v->get<std::int64_t>() >= min && v->get<std::int64_t>() <= max;
+  if (!inRange) {
+    Error(key, "value " + v->dump() + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return false;
+  }
+  *out = static_cast<int>(v->get<std::int64_t>());
+  return true;
+}
+
+bool ObjectReader::UInt64(std::string_view key, std::uint64_t* out) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (v->is_number_unsigned()) {
+    *out = v->get<std::uint64_t>();
+    return true;
+  }
+  Error(key, "expected a non-negative integer, found " +
+                 std::string(v->is_number() ? "a negative or fractional number" : JsonTypeName(*v)));
+  return false;
+}
+
+bool ObjectReader::Bool(std::string_view key, bool* out) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_boolean()) {
+    Error(key, "expected true or false, found " + std::string(JsonTypeName(*v)));
+    return false;
+  }
+  *out = v->get<bool>();
+  return true;
+}
+
+bool ObjectReader::String(std::string_view key, std::string* out) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_string()) {
+    Error(key, "expected a string, found " + std::string(JsonTypeName(*v)));
+    return false;
+  }
+  *out = v->get<std::string>();
+  return true;
+}
+
+bool ObjectReader::Pair(std::string_view key, double* x, double* y) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number() ||
+      !std::isfinite((*v)[0].get<double>()) || !std::isfinite((*v)[1].get<double>())) {
+    Error(key, "expected an array of two numbers, found " + (v->is_array() ? v->dump() : std::string(JsonTypeName(*v))));
+    return false;
+  }
+  *x = (*v)[0].get<double>();
+  *y = (*v)[1].get<double>();
+  return true;
+}
+
+bool ObjectReader::Choice(std::string_view key, std::string* out, std::initializer_list<std::string_view> choices) {
+  std::string s;
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!String(key, &s)) return false;
+  std::string list;
+  for (std::string_view c : choices) {
+    if (s == c) {
+      *out = s;
+      return true;
+    }
+    list += list.empty() ? "" : ", ";
+    list += c;
+  }
+  Error(key, "unknown value '" + s + "' (expected one of: " + list + ")");
+  return false;
+}
+
+void ObjectReader::Finish() {
+  if (finished_ || !ok_) return;
+  finished_ = true;
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (seen_.count(it.key())) continue;
+    Diagnostic d;
+    d.path = PathOf(it.key());
+    d.message = "unknown key '" + it.key() + "'";
+    d.severity = unknown_ == UnknownKeys::kError ? Severity::kError : Severity::kWarning;
+    errors_->push_back(std::move(d));
+  }
+}
+
+}  // namespace kgp::base

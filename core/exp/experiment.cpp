@@ -1,0 +1,268 @@
+#include "core/exp/experiment.h"
+
+#include "core/expr/fitness.h"
+#include "core/sim/world_file.h"
+
+namespace kgp::exp {
+namespace {
+
+using base::Diagnostic;
+using base::Diagnostics;
+using base::Json;
+using base::ObjectReader;
+
+gp::StandardCase MakeCase(std::initializer_list<std::pair<int, int>> ir) {
+  gp::StandardCase c;
+  for (int i = 0; i < 8; ++i) c.sensors.l[i] = 500;
+  for (auto [sensor, value] : ir) c.sensors.s[sensor] = value;
+  return c;
+}
+
+// Reads a world given as a path (relative to the experiment) or inline.
+bool ReadWorld(const Json& j, const std::string& path, const std::string& folder, const FileReader& read,
+               sim::WorldDef* out, Diagnostics* errors, base::UnknownKeys unknown) {
+  if (j.is_object()) return sim::WorldFromJson(j, path, out, errors, unknown);
+  if (!j.is_string()) {
+    errors->push_back(base::PathError(path, "expected a world file path or an inline world, found " +
+                                       std::string(base::JsonTypeName(j))));
+    return false;
+  }
+  std::string file = JoinFilePath(folder, j.get<std::string>());
+  std::string text, error;
+  if (!read(file, &text, &error)) {
+    errors->push_back(base::PathError(path, error));
+    return false;
+  }
+  Diagnostics inner;
+  if (!sim::ParseWorld(text, out, &inner, unknown)) {
+    for (Diagnostic& d : inner) {
+      d.file = file;
+      errors->push_back(d);
+    }
+    return false;
+  }
+  return true;
+}
+
+bool ReadSensorArray(const Json& j, std::int32_t* out, int lo, int hi) {
+  if (!j.is_array() || j.size() != 8) return false;
+  for (int i = 0; i < 8; ++i) {
+    if (!j[i].is_number_integer() || j[i].get<int>() < lo || j[i].get<int>() > hi) return false;
+    out[i] = j[i].get<std::int32_t>();
+  }
+  return true;
+}
+
+void ReadCases(ObjectReader& r, std::vector<gp::StandardCase>* cases) {
+  const Json* list = r.Get("cases");
+  if (!list) return;
+  if (!list->is_array() || list->empty()) {
+    r.Error("cases", "expected a non-empty array of {\"s\": [8 values], \"l\": [8 values]}");
+    return;
+  }
+  cases->clear();
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const Json& c = (*list)[i];
+    gp::StandardCase sc = MakeCase({});
+    ObjectReader cr(c, base::JoinPath(r.PathOf("cases"), i), r.Errors(), r.Unknown());
+    if (!cr.Ok()) continue;
+    const Json* s = cr.Get("s");
+    const Json* l = cr.Get("l");
+    if (s && !ReadSensorArray(*s, sc.sensors.s, 0, 1023)) cr.Error("s", "expected 8 integers in 0..1023");
+    if (l && !ReadSensorArray(*l, sc.sensors.l, 0, 1023)) cr.Error("l", "expected 8 integers in 0..1023");
+    cases->push_back(sc);
+  }
+}
+
+void ReadTask(const Json& j, const std::string& path, const std::string& folder, const FileReader& read,
+              TaskDef* task, Diagnostics* errors, base::UnknownKeys unknown) {
+  ObjectReader r(j, path, errors, unknown);
+  if (!r.Ok()) return;
+  bool hasFile = r.Has("fitness"), hasSource = r.Has("source");
+  if (hasFile == hasSource) {
+    r.Error("", hasFile ? "give either 'fitness' (a .fit file) or 'source' (the script), not both"
+                        : "missing 'fitness' (a .fit file) or 'source' (the script)");
+  }
+  std::string fitness;
+  if (hasFile && r.String("fitness", &fitness)) {
+    task->fitnessFile = JoinFilePath(folder, fitness);
+    std::string error;
+    if (!read(task->fitnessFile, &task->source, &error)) r.Error("fitness", error);
+  }
+  if (hasSource) r.String("source", &task->source);
+  if (const Json* params = r.Get("params")) {
+    if (!params->is_object()) r.Error("params", "expected an object of name: number");
+    for (auto it = params->begin(); params->is_object() && it != params->end(); ++it) {
+      if (it->is_number()) task->params[it.key()] = it->get<double>();
+      else r.Error("params", "param '" + it.key() + "' must be a number");
+    }
+  }
+  ReadCases(r, &task->cases);
+}
+
+void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, Diagnostics* errors,
+                   base::UnknownKeys unknown) {
+  ObjectReader r(j, path, errors, unknown);
+  if (!r.Ok()) return;
+  gp::EvolutionParams& e = def->evolution;
+  r.Int("population", &e.population, 4, 100000);
+  r.Int("tournament", &e.tournament, 4, 100000);
+  r.Int("steps_per_eval", &e.stepsPerEval, 1, 100000);
+  r.Int("motor_divisor", &e.motorDivisor, 1, 1 << 30);
+  r.Int("generations", &def->generations, 1, 10000000);
+  r.Int("snapshot_every", &def->snapshotEvery, 0, 10000000);
+  r.Choice("others", &def->others, {"braitenberg", "still"});
+  if (e.tournament > e.population) r.Error("tournament", "cannot exceed the population");
+  if (const Json* rescue = r.Get("rescue")) {
+    ObjectReader rr(*rescue, r.PathOf("rescue"), errors, unknown);
+    rr.Bool("enabled", &e.rescue);
+    rr.Int("steps", &e.rescueSteps, 1, 100000000);
+    rr.Number("distance", &e.rescueDistanceMm, 0, 100000);
+  }
+}
+
+// The method's name; its other keys are its parameters, checked when the method is created.
+void ReadMethod(const Json& m, ExperimentDef* def, Diagnostics* errors) {
+  if (!m.is_object()) {
+    errors->push_back(base::PathError("/method", "expected an object, found " + std::string(base::JsonTypeName(m))));
+    return;
+  }
+  auto name = m.find("name");
+  if (name != m.end() && !name->is_string()) {
+    errors->push_back(base::PathError("/method/name", "expected a string, found " + std::string(base::JsonTypeName(*name))));
+    return;
+  }
+  if (name != m.end()) def->method = name->get<std::string>();
+  def->methodParams = m;
+  def->methodParams.erase("name");
+}
+
+// Sets root[a][b]...[z] = value for a dotted key, creating objects on the way.
+bool SetPath(Json* root, std::string_view key, Json value) {
+  Json* node = root;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t dot = key.find('.', start);
+    std::string part(key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (part.empty() || !node->is_object()) return false;
+    if (dot == std::string_view::npos) {
+      (*node)[part] = std::move(value);
+      return true;
+    }
+    if (node->find(part) == node->end()) (*node)[part] = Json::object();
+    node = &(*node)[part];
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+std::vector<gp::StandardCase> DefaultStandardCases() {
+  return {MakeCase({}), MakeCase({{0, 600}, {1, 900}, {2, 500}}), MakeCase({{5, 600}, {4, 900}, {3, 500}})};
+}
+
+std::string ParentFolder(const std::string& path) {
+  std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash);
+}
+
+std::string JoinFilePath(const std::string& folder, const std::string& relative) {
+  if (folder.empty() || (!relative.empty() && relative[0] == '/')) return relative;
+  return folder + "/" + relative;
+}
+
+bool ApplySetting(Json* root, std::string_view assignment, Diagnostics* errors) {
+  std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    errors->push_back(base::PathError("", "--set expects key.path=value, found '" + std::string(assignment) + "'"));
+    return false;
+  }
+  std::string_view key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  Json value;
+  Diagnostics ignored;
+  if (!base::ParseJson(text, &value, &ignored)) value = std::string(text);
+  if (!SetPath(root, key, std::move(value))) {
+    errors->push_back(base::PathError("", "--set " + std::string(key) + ": not a path through objects"));
+    return false;
+  }
+  return true;
+}
+
+bool LoadExperiment(std::string_view text, const std::string& file, const FileReader& read,
+                    const std::vector<std::string>& settings, ExperimentDef* out, Diagnostics* errors,
+                    base::UnknownKeys unknown) {
+  const std::size_t before = errors->size();
+  auto failed = [&] { return base::HasErrors(Diagnostics(errors->begin() + static_cast<std::ptrdiff_t>(before), errors->end())); };
+  Json root;
+  if (!base::ParseJson(text, &root, errors)) return false;
+  for (const std::string& s : settings)
+    if (!ApplySetting(&root, s, errors)) return false;
+  const std::string folder = ParentFolder(file);
+  ExperimentDef def;
+  def.task.cases = DefaultStandardCases();
+  {
+    ObjectReader r(root, "", errors, unknown);
+    if (!r.Ok()) return false;
+    std::string kind;
+    if (r.Require("kgp") && r.String("kgp", &kind) && kind != kExperimentKind)
+      r.Error("kgp", "expected \"" + std::string(kExperimentKind) + "\", found \"" + kind + "\"");
+    r.String("name", &def.name);
+    if (const Json* w = r.Get("world")) ReadWorld(*w, "/world", folder, read, &def.world, errors, unknown);
+    else r.Error("", "missing required key 'world'");
+    if (const Json* tw = r.Get("test_worlds")) {
+      if (!tw->is_array()) r.Error("test_worlds", "expected an array of worlds");
+      for (std::size_t i = 0; tw->is_array() && i < tw->size(); ++i) {
+        sim::WorldDef w;
+        if (ReadWorld((*tw)[i], base::JoinPath("/test_worlds", i), folder, read, &w, errors, unknown))
+          def.testWorlds.push_back(w);
+      }
+    }
+    if (const Json* t = r.Get("task")) ReadTask(*t, "/task", folder, read, &def.task, errors, unknown);
+    else r.Error("", "missing required key 'task'");
+    if (const Json* m = r.Get("method")) ReadMethod(*m, &def, errors);
+    if (const Json* e = r.Get("evolution")) ReadEvolution(*e, "/evolution", &def, errors, unknown);
+    r.UInt64("seed", &def.seed);
+  }
+  if (!failed() && def.world.robots.empty())
+    errors->push_back(base::PathError("/world", "the world has no robot for evolution to drive"));
+  if (failed()) return false;
+  *out = std::move(def);
+  return true;
+}
+
+Json ResolvedExperimentJson(const ExperimentDef& def) {
+  Json testWorlds = Json::array();
+  for (const sim::WorldDef& w : def.testWorlds) testWorlds.push_back(sim::WorldToJson(w));
+  Json params = Json::object();
+  for (const auto& [name, value] : def.task.params) params[name] = value;
+  Json cases = Json::array();
+  for (const gp::StandardCase& c : def.task.cases) {
+    Json s = Json::array(), l = Json::array();
+    for (int i = 0; i < 8; ++i) {
+      s.push_back(c.sensors.s[i]);
+      l.push_back(c.sensors.l[i]);
+    }
+    cases.push_back({{"s", s}, {"l", l}});
+  }
+  Json method = def.methodParams;
+  method["name"] = def.method;
+  const gp::EvolutionParams& e = def.evolution;
+  return {{"kgp", kExperimentKind},
+          {"name", def.name},
+          {"world", sim::WorldToJson(def.world)},
+          {"test_worlds", testWorlds},
+          {"task", {{"source", def.task.source}, {"params", params}, {"cases", cases}}},
+          {"method", method},
+          {"evolution",
+           {{"population", e.population},
+            {"tournament", e.tournament},
+            {"steps_per_eval", e.stepsPerEval},
+            {"motor_divisor", e.motorDivisor},
+            {"generations", def.generations},
+            {"snapshot_every", def.snapshotEvery},
+            {"others", def.others},
+            {"rescue", {{"enabled", e.rescue}, {"steps", e.rescueSteps}, {"distance", e.rescueDistanceMm}}}}},
+          {"seed", def.seed}};
+}
+
+}  // namespace kgp::exp

@@ -1,0 +1,77 @@
+// Experiment files ("experiment/1", docs/file-formats.md): a world, test worlds, a task (fitness
+// script + params + standard cases), a method with its parameters, evolution parameters and a
+// seed. Everything but the task has a default.
+//
+// The core reads no files itself: the shell passes a FileReader that resolves the paths an
+// experiment names (worlds, fitness scripts), relative to the experiment file's folder. The
+// resolved experiment is self-contained — worlds and script inline, every default filled in —
+// so it re-runs anywhere; runs write it into their output folder.
+#ifndef KGP_EXP_EXPERIMENT_H
+#define KGP_EXP_EXPERIMENT_H
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/diagnostic.h"
+#include "core/base/json.h"
+#include "core/gp/evolution.h"
+#include "core/sim/world_def.h"
+
+namespace kgp::exp {
+
+inline constexpr const char* kExperimentKind = "experiment/1";
+
+/// Reads the file at `path` into `text`; false with `error` set if it cannot.
+using FileReader = std::function<bool(const std::string& path, std::string* text, std::string* error)>;
+
+struct TaskDef {
+  std::string fitnessFile;                 ///< where the script came from ("" if inline)
+  std::string source;                      ///< the script text
+  std::map<std::string, double> params;    ///< overrides of the script's params
+  std::vector<gp::StandardCase> cases;     ///< standardised-fitness inputs (entropy)
+};
+
+struct ExperimentDef {
+  std::string name;
+  sim::WorldDef world;
+  std::vector<sim::WorldDef> testWorlds;
+  TaskDef task;
+  std::string method = "tree";
+  base::Json methodParams = base::Json::object();  ///< the method's own keys, as written
+  gp::EvolutionParams evolution;
+  int generations = 100;
+  int snapshotEvery = 10;           ///< population snapshot every K generations (0: none)
+  std::string others = "braitenberg";  ///< controller of robots 1..
+  std::uint64_t seed = 1;
+};
+
+/// The default standard cases: free space, an obstacle on the left, one on the right (IR),
+/// in the dark.
+std::vector<gp::StandardCase> DefaultStandardCases();
+
+/// Applies one `key.path=value` override to an experiment's JSON (before validation). The
+/// value is read as JSON when it parses (numbers, true/false, arrays), else as a string.
+bool ApplySetting(base::Json* root, std::string_view assignment, base::Diagnostics* errors);
+
+/// Parses and validates an experiment. `file` is its path (for resolving and messages);
+/// `settings` are `key.path=value` overrides applied first. Problems in referenced files are
+/// reported with that file's name in Diagnostic::file.
+bool LoadExperiment(std::string_view text, const std::string& file, const FileReader& read,
+                    const std::vector<std::string>& settings, ExperimentDef* out, base::Diagnostics* errors,
+                    base::UnknownKeys unknown = base::UnknownKeys::kError);
+
+/// The self-contained experiment: worlds and script inline, every default filled in.
+base::Json ResolvedExperimentJson(const ExperimentDef& def);
+
+/// "a/b/c.json" -> "a/b"; "c.json" -> "".
+std::string ParentFolder(const std::string& path);
+/// Joins a folder and a relative path ("" folder: the path itself; absolute paths stay).
+std::string JoinFilePath(const std::string& folder, const std::string& relative);
+
+}  // namespace kgp::exp
+
+#endif

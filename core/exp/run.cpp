@@ -1,0 +1,115 @@
+#include "core/exp/run.h"
+
+#include "core/gp/registry.h"
+
+namespace kgp::exp {
+namespace {
+
+std::unique_ptr<sim::Controller> MakeOther(const std::string& name) {
+  return name == "still" ? sim::MakeConstant({0, 0}) : sim::MakeBraitenberg();
+}
+
+}  // namespace
+
+std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* errors) {
+  std::unique_ptr<Run> run(new Run());
+  run->def_ = def;
+  base::Diagnostics scriptErrors;
+  if (!expr::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
+    for (base::Diagnostic& d : scriptErrors) {
+      d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
+      errors->push_back(d);
+    }
+    return nullptr;
+  }
+  run->method_ = gp::CreateMethod(def.method, def.methodParams, "/method", errors);
+  if (!run->method_) return nullptr;
+  run->def_.methodParams = run->method_->Params();  // every default filled in, for experiment.json
+  run->world_ = std::make_unique<sim::World>(def.world, base::DeriveSeed(def.seed, "world"));
+  std::vector<sim::Controller*> others;
+  for (std::size_t i = 1; i < run->world_->RobotCount(); ++i) {
+    run->others_.push_back(MakeOther(def.others));
+    others.push_back(run->others_.back().get());
+  }
+  run->evolution_ = std::make_unique<gp::Evolution>(def.evolution, run->method_.get(), run->world_.get(),
+                                                    &run->fitness_, def.task.cases, others, def.seed);
+  return run;
+}
+
+void Run::Start() {
+  evolution_->Initialize();
+  history_.clear();
+}
+
+const gp::Stats& Run::RunGeneration() {
+  history_.push_back(evolution_->RunGeneration());
+  return history_.back();
+}
+
+std::string Run::StatsCsv() const {
+  std::string csv = gp::StatsCsvHeader();
+  for (const gp::Stats& s : history_) csv += gp::StatsCsvRow(s);
+  return csv;
+}
+
+base::Json Run::StatsJson() const {
+  base::Json rows = base::Json::array();
+  for (const gp::Stats& s : history_) rows.push_back(gp::StatsToJson(s));
+  return {{"kgp", "stats/1"}, {"experiment", def_.name}, {"method", def_.method}, {"rows", rows}};
+}
+
+base::Json Run::BestController() const {
+  ControllerDef c;
+  c.method = def_.method;
+  c.params = method_->Params();
+  c.motorDivisor = def_.evolution.motorDivisor;
+  c.experiment = def_.name;
+  if (!history_.empty()) {
+    c.program = history_.back().bestProgram;
+    c.generation = history_.back().generation;
+    c.fitness = history_.back().bestFitness;
+  }
+  return ControllerToJson(c);
+}
+
+base::Json Run::Snapshot() const {
+  base::Json history = base::Json::array();
+  for (const gp::Stats& s : history_) history.push_back(gp::StatsToJson(s));
+  return {{"kgp", kSnapshotKind}, {"generation", Generation()}, {"evolution", evolution_->SaveState()},
+          {"history", history}};
+}
+
+bool Run::Resume(const base::Json& snapshot, base::Diagnostics* errors) {
+  auto fail = [&](const std::string& path, const std::string& message) {
+    errors->push_back(base::PathError(path, message));
+    return false;
+  };
+  if (!snapshot.is_object() || snapshot.value("kgp", "") != kSnapshotKind)
+    return fail("/kgp", "not a snapshot/1 document");
+  auto history = snapshot.find("history");
+  auto evolution = snapshot.find("evolution");
+  if (history == snapshot.end() || !history->is_array()) return fail("/history", "expected an array");
+  if (evolution == snapshot.end()) return fail("/evolution", "missing");
+  std::vector<gp::Stats> rows;
+  for (std::size_t i = 0; i < history->size(); ++i) {
+    gp::Stats s;
+    if (!gp::StatsFromJson((*history)[i], &s)) return fail(base::JoinPath("/history", i), "malformed statistics row");
+    rows.push_back(std::move(s));
+  }
+  evolution_->Initialize();  // the population's shape; Load replaces it
+  base::Diagnostics inner;
+  if (!evolution_->RestoreState(*evolution, &inner)) {
+    for (base::Diagnostic& d : inner) {
+      d.path = "/evolution" + d.path;
+      errors->push_back(d);
+    }
+    return false;
+  }
+  if (static_cast<std::size_t>(evolution_->Generation()) != rows.size())
+    return fail("/history", "holds " + std::to_string(rows.size()) + " rows for generation " +
+                                std::to_string(evolution_->Generation()));
+  history_ = std::move(rows);
+  return true;
+}
+
+}  // namespace kgp::exp

@@ -1,0 +1,74 @@
+// exp::Run: one evolution run of an experiment — it owns the world, the method's population,
+// the compiled fitness script and the other robots' controllers — and the outputs a run
+// leaves behind (statistics, best controller, snapshots). The CLI and the viewer are clients.
+//
+//   auto run = exp::Run::Create(def, &errors);
+//   run->Start();
+//   while (!run->Finished()) run->RunGeneration();
+//   write run->StatsCsv(), run->BestController(), ...
+#ifndef KGP_EXP_RUN_H
+#define KGP_EXP_RUN_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/diagnostic.h"
+#include "core/base/json.h"
+#include "core/exp/controller_file.h"
+#include "core/exp/experiment.h"
+#include "core/expr/fitness.h"
+#include "core/gp/evolution.h"
+#include "core/gp/method.h"
+#include "core/gp/stats.h"
+#include "core/sim/world.h"
+
+namespace kgp::exp {
+
+inline constexpr const char* kSnapshotKind = "snapshot/1";
+
+class Run {
+ public:
+  /// Compiles the script, creates the method and the world; nullptr with located errors.
+  static std::unique_ptr<Run> Create(const ExperimentDef& def, base::Diagnostics* errors);
+
+  /// Starts with a random population (or call Resume instead).
+  void Start();
+  /// Runs the next generation and records its statistics.
+  const gp::Stats& RunGeneration();
+  bool Finished() const { return Generation() >= def_.generations; }
+  int Generation() const { return evolution_->Generation(); }
+
+  const ExperimentDef& Experiment() const { return def_; }
+  const std::vector<gp::Stats>& History() const { return history_; }
+  const expr::NonFiniteReport& NonFinite() const { return evolution_->NonFinite(); }
+  sim::World& World() { return *world_; }
+  gp::Method& Method() { return *method_; }
+
+  /// stats.csv: header and one row per generation so far.
+  std::string StatsCsv() const;
+  /// stats.json: {"kgp": "stats/1", "rows": [...]} with each generation's best program.
+  base::Json StatsJson() const;
+  /// best.json: the last generation's best individual as a controller/1 document.
+  base::Json BestController() const;
+
+  /// The state between generations, enough to continue exactly (with the history so far).
+  base::Json Snapshot() const;
+  /// Continues from a Snapshot() of a run of the same experiment.
+  bool Resume(const base::Json& snapshot, base::Diagnostics* errors);
+
+ private:
+  Run() = default;
+
+  ExperimentDef def_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<gp::Method> method_;
+  expr::Program fitness_;
+  std::vector<std::unique_ptr<sim::Controller>> others_;
+  std::unique_ptr<gp::Evolution> evolution_;
+  std::vector<gp::Stats> history_;
+};
+
+}  // namespace kgp::exp
+
+#endif

@@ -1,0 +1,36 @@
+// Compiler: syntax tree -> bytecode. Folds constant sub-expressions with the VM's own
+// arithmetic (ops.h), so folding never changes a result; drops lets that cannot affect the
+// result; reports what only values reveal (a constant that is NaN or infinite, a constant
+// index out of range, a param default that is not constant); sizes the VM frame.
+#ifndef KGP_EXPR_COMPILER_H
+#define KGP_EXPR_COMPILER_H
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/expr/bytecode.h"
+#include "core/expr/parser.h"
+#include "core/expr/reporter.h"
+
+namespace kgp::expr {
+
+struct CompileOptions {
+  /// Off only in tests, to check that folding changes no result.
+  bool foldConstants = true;
+};
+
+/// Compiles a parsed script into `chunk`, and the params' default values into `defaults`
+/// (declaration order); false if an error was reported.
+bool CompileScript(const Script& script, const CompileOptions& options, Reporter* reporter, detail::Chunk* chunk,
+                   std::vector<double>* defaults);
+
+/// The whole pipeline (limits, scan, parse, overrides, compile) behind expr::Compile, with
+/// options; diagnostics are appended sorted by position.
+bool CompileSource(std::string_view source, const std::map<std::string, double>& overrides,
+                   const CompileOptions& options, Program* out, base::Diagnostics* diags);
+
+}  // namespace kgp::expr
+
+#endif

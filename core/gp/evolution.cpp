@@ -1,0 +1,292 @@
+#include "core/gp/evolution.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/base/assert.h"
+#include "core/base/det_math.h"
+
+namespace kgp::gp {
+namespace {
+
+struct Contestant {
+  int index;
+  double fitness;
+};
+
+}  // namespace
+
+ProgramInputs ProgramInputsFor(const sim::SensorReadings& r) {
+  ProgramInputs in;
+  for (int i = 0; i < sim::kSensorCount; ++i) {
+    in.s[i] = r.ir[i];
+    in.l[i] = r.light[i];
+  }
+  return in;
+}
+
+expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r) {
+  expr::FitnessInputs in;
+  in.m1 = r.command.left;
+  in.m2 = r.command.right;
+  for (int i = 0; i < sim::kSensorCount; ++i) {
+    in.s[i] = r.sensors.ir[i];
+    in.l[i] = r.sensors.light[i];
+  }
+  in.collided = r.collided ? 1 : 0;
+  in.speed = 0.5 * (r.wheelSpeed[0] + r.wheelSpeed[1]);
+  in.x = r.pose.pos.x;
+  in.y = r.pose.pos.y;
+  in.heading = r.pose.heading * base::kRadToDeg;
+  return in;
+}
+
+sim::MotorCommand ScaleOutputs(const ProgramOutputs& out, int divisor, double maxCommand) {
+  auto scale = [&](std::int32_t v) {
+    double m = static_cast<double>(divisor > 1 ? v / divisor : v);  // integer division toward zero
+    return m < -maxCommand ? -maxCommand : (m > maxCommand ? maxCommand : m);
+  };
+  return {scale(out.m1), scale(out.m2)};
+}
+
+Evolution::Evolution(const EvolutionParams& params, Method* method, sim::World* world, const expr::Program* fitness,
+                     std::vector<StandardCase> standardCases, std::vector<sim::Controller*> others,
+                     std::uint64_t seed)
+    : params_(params),
+      method_(method),
+      world_(world),
+      fitness_(fitness),
+      cases_(std::move(standardCases)),
+      others_(std::move(others)),
+      selection_(base::MakeRng(seed, "evolution.selection")),
+      rescueRng_(base::MakeRng(seed, "evolution.rescue")) {
+  KGP_ASSERT(world_->RobotCount() >= 1);
+  KGP_ASSERT(others_.size() + 1 == world_->RobotCount());
+  KGP_ASSERT(params_.tournament >= 4 && params_.tournament <= params_.population);
+}
+
+void Evolution::Initialize() {
+  method_->Initialize(selection_, params_.population);
+  generation_ = 0;
+  rescueAnchor_ = world_->Robot(world_->RobotAt(0)).pose.pos;
+  rescueSince_ = world_->StepCount();
+}
+
+void Evolution::StepOthers() {
+  for (std::size_t i = 0; i < others_.size(); ++i) {
+    sim::RobotId id = world_->RobotAt(i + 1);
+    world_->SetMotors(id, others_[i]->Step(world_->Robot(id).sensors));
+  }
+}
+
+// Relocates the evolved robot to a random free pose after rescueSteps without progress.
+void Evolution::MaybeRescue(Stats* stats) {
+  sim::RobotId id = world_->RobotAt(0);
+  const sim::RobotState& r = world_->Robot(id);
+  if (sim::Length(r.pose.pos - rescueAnchor_) > params_.rescueDistanceMm) {
+    rescueAnchor_ = r.pose.pos;
+    rescueSince_ = world_->StepCount();
+    return;
+  }
+  if (world_->StepCount() - rescueSince_ < params_.rescueSteps) return;
+  const sim::Vec2 size = world_->Size();
+  const double radius = world_->Khepera().diameter * 0.5;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    double x = base::UniformReal(rescueRng_, radius, size.x - radius);
+    double y = base::UniformReal(rescueRng_, radius, size.y - radius);
+    double heading = base::UniformReal(rescueRng_, -180, 180);
+    if (world_->ClearanceAt(id, {x, y}, 20) < 10) continue;
+    world_->SetRobotPose(id, {x, y}, heading);
+    ++stats->rescues;
+    break;
+  }
+  rescueAnchor_ = world_->Robot(id).pose.pos;
+  rescueSince_ = world_->StepCount();
+}
+
+double Evolution::Evaluate(int index, Stats* stats) {
+  sim::RobotId robot = world_->RobotAt(0);
+  const double maxCommand = world_->Khepera().maxCommand;
+  double sum = 0;
+  for (int step = 0; step < params_.stepsPerEval; ++step) {
+    ProgramOutputs out = method_->Run(index, ProgramInputsFor(world_->Robot(robot).sensors));
+    world_->SetMotors(robot, ScaleOutputs(out, params_.motorDivisor, maxCommand));
+    StepOthers();
+    world_->Step();
+    const sim::RobotState& r = world_->Robot(robot);
+    if (r.collided) ++stats->collisions;
+    std::int64_t before = nonFinite_.count;
+    sum += expr::EvaluateFitness(*fitness_, FitnessInputsFor(r), &nonFinite_);
+    stats->nonFinite += nonFinite_.count - before;
+    if (params_.rescue) MaybeRescue(stats);
+  }
+  return sum / params_.stepsPerEval;
+}
+
+void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations) {
+  // Draw distinct contestants (a partial Fisher-Yates over the indices).
+  std::vector<int> pool(static_cast<std::size_t>(method_->PopulationSize()));
+  for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = static_cast<int>(i);
+  std::vector<Contestant> contestants;
+  for (int k = 0; k < params_.tournament; ++k) {
+    std::uint32_t pick = k + base::UniformInt(selection_, static_cast<std::uint32_t>(pool.size() - k));
+    std::swap(pool[k], pool[pick]);
+    contestants.push_back({pool[k], 0});
+  }
+  for (Contestant& c : contestants) {
+    c.fitness = Evaluate(c.index, stats);
+    *fitnessSum += c.fitness;
+    ++*evaluations;
+    if (!haveGenerationBest_ || c.fitness > generationBest_) {
+      haveGenerationBest_ = true;
+      generationBest_ = c.fitness;
+      stats->bestFitness = c.fitness;
+      stats->bestProgram = method_->ProgramText(c.index);
+    }
+  }
+  // Best first; ties keep the draw order, so the ranking is the same on every platform.
+  std::stable_sort(contestants.begin(), contestants.end(),
+                   [](const Contestant& a, const Contestant& b) { return a.fitness > b.fitness; });
+  const std::size_t n = contestants.size();
+  BreedingContext context;
+  context.winnerFitness[0] = contestants[0].fitness;
+  context.winnerFitness[1] = contestants[1].fitness;
+  context.loserFitness[0] = contestants[n - 1].fitness;
+  context.loserFitness[1] = contestants[n - 2].fitness;
+  method_->Breed(selection_, contestants[0].index, contestants[1].index, contestants[n - 1].index,
+                 contestants[n - 2].index, context);
+}
+
+double Evolution::StandardizedFitness(int index) {
+  const double maxCommand = world_->Khepera().maxCommand;
+  double sum = 0;
+  for (const StandardCase& c : cases_) {
+    sim::MotorCommand m = ScaleOutputs(method_->Run(index, c.sensors), params_.motorDivisor, maxCommand);
+    expr::FitnessInputs in;
+    in.m1 = m.left;
+    in.m2 = m.right;
+    for (int i = 0; i < sim::kSensorCount; ++i) {
+      in.s[i] = c.sensors.s[i];
+      in.l[i] = c.sensors.l[i];
+    }
+    in.speed = 0.5 * (m.left + m.right) * world_->Khepera().speedPerUnit;
+    sum += expr::EvaluateFitness(*fitness_, in, nullptr);
+  }
+  return cases_.empty() ? 0 : sum / cases_.size();
+}
+
+void Evolution::FinishGeneration(Stats* stats) {
+  const int n = method_->PopulationSize();
+  std::vector<double> standardized(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) standardized[static_cast<std::size_t>(i)] = StandardizedFitness(i);
+  stats->entropy = Entropy(standardized);
+  method_->EndGeneration(selection_, standardized, stats->entropy);
+  for (int i = 0; i < n; ++i) {
+    Complexity c = method_->Measure(i);
+    stats->avgSize += c.size;
+    stats->avgSc += c.structural;
+    stats->avgEc += c.evaluational;
+  }
+  stats->avgSize /= n;
+  stats->avgSc /= n;
+  stats->avgEc /= n;
+  stats->method = method_->Stats();
+  // A clean physics state at every generation boundary: snapshots taken here resume exactly.
+  world_->ResetPhysics();
+}
+
+Stats Evolution::RunGeneration() {
+  Stats stats;
+  stats.generation = generation_;
+  haveGenerationBest_ = false;
+  double fitnessSum = 0;
+  int evaluations = 0;
+  const int tournaments = params_.population / 2;
+  for (int t = 0; t < tournaments; ++t) RunTournament(&stats, &fitnessSum, &evaluations);
+  stats.avgFitness = evaluations > 0 ? fitnessSum / evaluations : 0;
+  FinishGeneration(&stats);
+  ++generation_;
+  return stats;
+}
+
+// --- Snapshots --------------------------------------------------------------------------------
+
+namespace {
+
+base::Json RngJson(const base::Rng& rng) {
+  base::Rng::State s = rng.GetState();
+  return base::Json::array({base::ToHex64(s.state), base::ToHex64(s.increment)});
+}
+
+bool RngFrom(const base::Json* j, base::Rng* rng) {
+  std::uint64_t a = 0, b = 0;
+  if (!j || !j->is_array() || j->size() != 2 || !(*j)[0].is_string() || !(*j)[1].is_string() ||
+      !base::ParseHex64((*j)[0].get<std::string>(), &a) || !base::ParseHex64((*j)[1].get<std::string>(), &b))
+    return false;
+  *rng = base::Rng::FromState({a, b});
+  return true;
+}
+
+}  // namespace
+
+base::Json Evolution::SaveState() const {
+  base::Json others = base::Json::array();
+  for (const sim::Controller* c : others_) others.push_back(c->SaveState());
+  return {{"generation", generation_},
+          {"selection_rng", RngJson(selection_)},
+          {"rescue_rng", RngJson(rescueRng_)},
+          {"rescue_anchor", {rescueAnchor_.x, rescueAnchor_.y}},
+          {"rescue_since", rescueSince_},
+          {"nonfinite", nonFinite_.count},
+          {"world", world_->SaveState()},
+          {"method", method_->Save()},
+          {"controllers", others}};
+}
+
+bool Evolution::RestoreState(const base::Json& state, base::Diagnostics* errors) {
+  auto fail = [&](const std::string& path, const std::string& message) {
+    errors->push_back(base::PathError(path, message));
+    return false;
+  };
+  auto get = [&](const char* key) -> const base::Json* {
+    auto it = state.find(key);
+    return it == state.end() ? nullptr : &*it;
+  };
+  if (!state.is_object()) return fail("/", "expected an object");
+  const base::Json* gen = get("generation");
+  const base::Json* anchor = get("rescue_anchor");
+  const base::Json* since = get("rescue_since");
+  const base::Json* nonFinite = get("nonfinite");
+  const base::Json* others = get("controllers");
+  base::Rng selection, rescue;
+  if (!gen || !gen->is_number_integer() || gen->get<int>() < 0) return fail("/generation", "expected an integer");
+  if (!RngFrom(get("selection_rng"), &selection)) return fail("/selection_rng", "expected a generator state");
+  if (!RngFrom(get("rescue_rng"), &rescue)) return fail("/rescue_rng", "expected a generator state");
+  if (!anchor || !anchor->is_array() || anchor->size() != 2 || !(*anchor)[0].is_number() || !(*anchor)[1].is_number())
+    return fail("/rescue_anchor", "expected [x, y]");
+  if (!since || !since->is_number_integer()) return fail("/rescue_since", "expected an integer");
+  if (!nonFinite || !nonFinite->is_number_integer()) return fail("/nonfinite", "expected an integer");
+  if (!others || !others->is_array() || others->size() != others_.size())
+    return fail("/controllers", "expected " + std::to_string(others_.size()) + " controller states");
+  const base::Json* world = get("world");
+  const base::Json* method = get("method");
+  if (!world || !world_->RestoreState(*world, "/world", errors)) return world ? false : fail("/world", "missing");
+  if (!method || !method_->Load(*method, errors)) return method ? false : fail("/method", "missing");
+  for (std::size_t i = 0; i < others_.size(); ++i) {
+    const base::Json& c = (*others)[i];
+    std::vector<double> values;
+    for (const auto& v : c)
+      if (v.is_number()) values.push_back(v.get<double>());
+    if (!c.is_array() || values.size() != c.size() || !others_[i]->RestoreState(values))
+      return fail("/controllers/" + std::to_string(i), "malformed controller state");
+  }
+  generation_ = gen->get<int>();
+  selection_ = selection;
+  rescueRng_ = rescue;
+  rescueAnchor_ = {(*anchor)[0].get<double>(), (*anchor)[1].get<double>()};
+  rescueSince_ = since->get<std::int64_t>();
+  nonFinite_.count = nonFinite->get<std::int64_t>();
+  return true;
+}
+
+}  // namespace kgp::gp

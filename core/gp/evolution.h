@@ -1,0 +1,98 @@
+// The on-line steady-state tournament of the paper (DESIGN.md §6): there are no separate
+// fitness cases and no resets; the robot learns while it travels.
+//
+// Per tournament: draw `tournament` distinct individuals; each in turn drives the world's first
+// robot from where it is for `stepsPerEval` control steps (read sensors -> run program -> motors
+// -> step the world) and scores the task's fitness script on each step's motors and the
+// sensors read after it (averaged); the two best are copied over the two worst and varied.
+// One generation = population / 2 tournaments. Other robots run fixed controllers.
+#ifndef KGP_GP_EVOLUTION_H
+#define KGP_GP_EVOLUTION_H
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/base/json.h"
+#include "core/base/rng.h"
+#include "core/expr/fitness.h"
+#include "core/gp/method.h"
+#include "core/gp/stats.h"
+#include "core/sim/controller.h"
+#include "core/sim/world.h"
+
+namespace kgp::gp {
+
+struct EvolutionParams {
+  int population = 100;
+  int tournament = 4;        ///< individuals per tournament (>= 4: two winners, two losers)
+  int stepsPerEval = 1;      ///< control steps each contestant drives
+  int motorDivisor = 1;      ///< motor command = clamp(output / divisor, ±max command)
+  bool rescue = false;       ///< relocate a robot that makes no progress
+  int rescueSteps = 300;     ///< ... for this many control steps
+  double rescueDistanceMm = 30;  ///< "no progress": it stayed within this distance
+};
+
+/// The fixed sensor vectors on which standardised fitness is measured (one per case).
+struct StandardCase {
+  ProgramInputs sensors;
+};
+
+/// What the fitness script sees after a step of a robot in state `r`.
+expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r);
+/// What a program reads from a robot's sensors.
+ProgramInputs ProgramInputsFor(const sim::SensorReadings& r);
+
+/// Turns a program's raw outputs into a motor command (units).
+sim::MotorCommand ScaleOutputs(const ProgramOutputs& out, int divisor, double maxCommand);
+
+class Evolution {
+ public:
+  /// `method`, `world`, `fitness` and the controllers of robots 1.. must outlive this object.
+  /// `seed` drives selection and rescue (the world has its own streams).
+  Evolution(const EvolutionParams& params, Method* method, sim::World* world, const expr::Program* fitness,
+            std::vector<StandardCase> standardCases, std::vector<sim::Controller*> others, std::uint64_t seed);
+
+  /// A fresh random population (call once before the first generation).
+  void Initialize();
+  /// Runs one generation and returns its statistics row.
+  Stats RunGeneration();
+  /// Generations completed so far.
+  int Generation() const { return generation_; }
+
+  /// Standardised fitness of individual i: the fitness script's mean over the standard cases.
+  double StandardizedFitness(int index);
+  /// Non-finite fitness values met so far, with the first one explained.
+  const expr::NonFiniteReport& NonFinite() const { return nonFinite_; }
+
+  /// Everything needed to continue the run exactly (taken between generations).
+  base::Json SaveState() const;
+  bool RestoreState(const base::Json& state, base::Diagnostics* errors);
+
+ private:
+  double Evaluate(int index, Stats* stats);
+  void RunTournament(Stats* stats, double* fitnessSum, int* evaluations);
+  void StepOthers();
+  void MaybeRescue(Stats* stats);
+  void FinishGeneration(Stats* stats);
+
+  EvolutionParams params_;
+  Method* method_;
+  sim::World* world_;
+  const expr::Program* fitness_;
+  std::vector<StandardCase> cases_;
+  std::vector<sim::Controller*> others_;
+  base::Rng selection_;
+  base::Rng rescueRng_;
+  int generation_ = 0;
+  expr::NonFiniteReport nonFinite_;
+  sim::Vec2 rescueAnchor_;
+  std::int64_t rescueSince_ = 0;  // step count when the robot was last at rescueAnchor_
+  // The generation's best evaluation so far.
+  double generationBest_ = 0;
+  bool haveGenerationBest_ = false;
+};
+
+}  // namespace kgp::gp
+
+#endif

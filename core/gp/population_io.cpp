@@ -1,0 +1,63 @@
+#include "core/gp/population_io.h"
+
+namespace kgp::gp {
+namespace {
+
+// The text diagnostics of element `path`, with their position moved into the message (the
+// line and column are inside the program text, not the JSON file).
+void Readdress(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors) {
+  for (base::Diagnostic d : textErrors) {
+    if (d.line > 0) d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
+    d.line = d.column = 0;
+    d.path = path;
+    errors->push_back(std::move(d));
+  }
+}
+
+bool CheckMethod(base::ObjectReader* reader, std::string_view method) {
+  std::string name;
+  if (!reader->Require("method") || !reader->String("method", &name)) return false;
+  if (name == method) return true;
+  reader->Error("method", "the population is for method '" + name + "', not '" + std::string(method) + "'");
+  return false;
+}
+
+}  // namespace
+
+base::Json PopulationJson(std::string_view method, const std::vector<std::string>& texts) {
+  base::Json j = base::Json::object();
+  j["method"] = std::string(method);
+  j["population"] = texts;
+  return j;
+}
+
+bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const ParseIndividual& parse,
+                    base::Diagnostics* errors) {
+  if (!reader->Ok()) return false;
+  bool ok = CheckMethod(reader, method);
+  if (!reader->Require("population")) return false;
+  const base::Json& population = *reader->Get("population");
+  std::string path = reader->PathOf("population");
+  if (!population.is_array() || population.empty() || population.size() > static_cast<std::size_t>(kMaxSavedPopulation)) {
+    reader->Error("population", "expected an array of 1 to " + std::to_string(kMaxSavedPopulation) +
+                                    " program texts, found " + std::string(base::JsonTypeName(population)) +
+                                    (population.is_array() ? " of " + std::to_string(population.size()) : ""));
+    return false;
+  }
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    const base::Json& item = population[i];
+    base::Diagnostics textErrors;
+    if (!item.is_string()) {
+      base::Diagnostic d;
+      d.message = "expected a program text (a string), found " + std::string(base::JsonTypeName(item));
+      textErrors.push_back(d);
+    } else if (parse(item.get<std::string>(), &textErrors)) {
+      continue;
+    }
+    Readdress(textErrors, base::JoinPath(path, i), errors);
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace kgp::gp

@@ -1,0 +1,102 @@
+#include "core/gp/stats.h"
+
+#include "core/base/det_math.h"
+#include "core/expr/fitness.h"
+
+namespace kgp::gp {
+namespace {
+
+std::string Num(double v) { return expr::FormatNumber(v); }
+
+}  // namespace
+
+std::string StatsCsvHeader() {
+  return "generation,best_fitness,avg_fitness,collisions,avg_size,avg_sc,avg_ec,entropy,adf_count,modules,"
+         "function_set,epochs,rescues,nonfinite\n";
+}
+
+std::string StatsCsvRow(const Stats& s) {
+  std::string row = std::to_string(s.generation);
+  for (double v : {s.bestFitness, s.avgFitness}) row += "," + Num(v);
+  row += "," + std::to_string(s.collisions);
+  for (double v : {s.avgSize, s.avgSc, s.avgEc, s.entropy, s.method.adfCount, s.method.modulesPerIndividual,
+                   s.method.functionSetSize, s.method.epochs})
+    row += "," + Num(v);
+  row += "," + std::to_string(s.rescues) + "," + std::to_string(s.nonFinite) + "\n";
+  return row;
+}
+
+base::Json StatsToJson(const Stats& s) {
+  return {{"generation", s.generation},
+          {"best_fitness", s.bestFitness},
+          {"avg_fitness", s.avgFitness},
+          {"collisions", s.collisions},
+          {"avg_size", s.avgSize},
+          {"avg_sc", s.avgSc},
+          {"avg_ec", s.avgEc},
+          {"entropy", s.entropy},
+          {"adf_count", s.method.adfCount},
+          {"modules", s.method.modulesPerIndividual},
+          {"function_set", s.method.functionSetSize},
+          {"epochs", s.method.epochs},
+          {"rescues", s.rescues},
+          {"nonfinite", s.nonFinite},
+          {"best_program", s.bestProgram}};
+}
+
+bool StatsFromJson(const base::Json& j, Stats* out) {
+  if (!j.is_object()) return false;
+  Stats s;
+  base::Diagnostics ds;
+  {
+    base::ObjectReader r(j, "", &ds);
+    r.Int("generation", &s.generation, 0);
+    r.Number("best_fitness", &s.bestFitness, -std::numeric_limits<double>::max());
+    r.Number("avg_fitness", &s.avgFitness, -std::numeric_limits<double>::max());
+    double collisions = 0, rescues = 0, nonFinite = 0;
+    r.Number("collisions", &collisions, 0);
+    r.Number("avg_size", &s.avgSize, 0);
+    r.Number("avg_sc", &s.avgSc, 0);
+    r.Number("avg_ec", &s.avgEc, 0);
+    r.Number("entropy", &s.entropy, 0);
+    r.Number("adf_count", &s.method.adfCount, 0);
+    r.Number("modules", &s.method.modulesPerIndividual, 0);
+    r.Number("function_set", &s.method.functionSetSize, 0);
+    r.Number("epochs", &s.method.epochs, 0);
+    r.Number("rescues", &rescues, 0);
+    r.Number("nonfinite", &nonFinite, 0);
+    r.String("best_program", &s.bestProgram);
+    s.collisions = static_cast<std::int64_t>(collisions);
+    s.rescues = static_cast<std::int64_t>(rescues);
+    s.nonFinite = static_cast<std::int64_t>(nonFinite);
+  }
+  if (base::HasErrors(ds)) return false;
+  *out = std::move(s);
+  return true;
+}
+
+double Entropy(const std::vector<double>& values, int bins) {
+  if (values.empty() || bins < 1) return 0;
+  double lo = values[0], hi = values[0];
+  for (double v : values) {
+    if (v < lo) lo = v;
+    if (v > hi) hi = v;
+  }
+  if (!(hi > lo)) return 0;
+  std::vector<int> counts(static_cast<std::size_t>(bins), 0);
+  for (double v : values) {
+    int b = static_cast<int>((v - lo) / (hi - lo) * bins);
+    if (b >= bins) b = bins - 1;  // the maximum falls in the last bin
+    if (b < 0) b = 0;
+    ++counts[static_cast<std::size_t>(b)];
+  }
+  double e = 0;
+  for (int c : counts) {
+    if (c == 0) continue;
+    double p = static_cast<double>(c) / values.size();
+    e -= p * base::Log(p);
+  }
+  return e;
+}
+
+}  // namespace kgp::gp

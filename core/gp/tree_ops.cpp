@@ -1,0 +1,158 @@
+#include "core/gp/tree_ops.h"
+
+#include <algorithm>
+
+#include "core/base/assert.h"
+
+namespace kgp::gp {
+namespace {
+
+// s0..s7, l0..l7 and the random-constant symbol.
+constexpr std::uint32_t kTerminalSymbols = 2 * kInputsPerKind + 1;
+constexpr double kKozaFunctionPointProbability = 0.9;
+
+Node TerminalFromSymbol(base::Rng& rng, std::uint32_t symbol) {
+  if (symbol < static_cast<std::uint32_t>(kInputsPerKind)) return Terminal(Op::kSensor, static_cast<std::int32_t>(symbol));
+  if (symbol < 2u * kInputsPerKind) return Terminal(Op::kLight, static_cast<std::int32_t>(symbol) - kInputsPerKind);
+  auto value = static_cast<std::int32_t>(base::UniformInt(rng, kMaxTreeConstant + 1));
+  return Terminal(Op::kConst, value);
+}
+
+// Appends a random subtree of depth ≤ depthLeft to *out (exactly depthLeft when full; its
+// root a function when `functionRoot` and depthLeft > 0). Gives up, returning false, when the
+// subtree would take *out beyond maxSize nodes.
+bool Build(base::Rng& rng, int depthLeft, bool full, bool functionRoot, int maxSize, Tree* out) {
+  if (static_cast<int>(out->size()) >= maxSize) return false;
+  if (depthLeft == 0) {
+    out->push_back(RandomTerminal(rng));
+    return true;
+  }
+  std::uint32_t symbols = full || functionRoot ? kFunctionSetSize : kFunctionSetSize + kTerminalSymbols;
+  std::uint32_t pick = base::UniformInt(rng, symbols);
+  if (pick >= static_cast<std::uint32_t>(kFunctionSetSize)) {
+    out->push_back(TerminalFromSymbol(rng, pick - kFunctionSetSize));
+    return true;
+  }
+  auto op = static_cast<Op>(static_cast<int>(kFirstFunction) + static_cast<int>(pick));
+  int arity = OpArity(op);
+  for (int c = 0; c < arity; ++c)
+    if (!Build(rng, depthLeft - 1, full, false, maxSize, out)) return false;
+  if (static_cast<int>(out->size()) >= maxSize) return false;
+  AppendFunction(out, op, arity);
+  return true;
+}
+
+// The `k`-th node (0-based) whose function-ness is `function`.
+int NthNode(const Tree& tree, bool function, std::uint32_t k) {
+  for (std::size_t i = 0; i < tree.size(); ++i)
+    if ((tree[i].arity > 0) == function && k-- == 0) return static_cast<int>(i);
+  KGP_ASSERT(false);
+  return 0;
+}
+
+// Whether replacing the subtree at `index` of `host` by a subtree of `size` nodes and depth
+// `depth` stays within the limits (host itself being within them).
+bool ReplacementFits(const Tree& host, int index, int size, int depth, const TreeLimits& limits) {
+  int newSize = static_cast<int>(host.size()) - (host[static_cast<std::size_t>(index)].length + 1) + size;
+  return newSize <= limits.maxSize && NodeLevel(host, index) + depth <= limits.maxDepth;
+}
+
+// Build with retries: kOperatorAttempts draws per depth, then one level shallower.
+Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSize) {
+  KGP_ASSERT(maxSize >= 1 && depth >= 0);
+  Tree tree;
+  for (;; --depth) {
+    for (int attempt = 0; attempt < kOperatorAttempts; ++attempt) {
+      tree.clear();
+      if (Build(rng, depth, full, functionRoot, maxSize, &tree)) return tree;
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view TreeInitName(TreeInit init) {
+  switch (init) {
+    case TreeInit::kFull: return "full";
+    case TreeInit::kGrow: return "grow";
+    case TreeInit::kRamped: return "ramped";
+  }
+  return "?";
+}
+
+std::string_view PointSelectionName(PointSelection selection) {
+  return selection == PointSelection::kKoza ? "koza" : "uniform";
+}
+
+Node RandomTerminal(base::Rng& rng) { return TerminalFromSymbol(rng, base::UniformInt(rng, kTerminalSymbols)); }
+
+Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits) {
+  depth = std::max(0, std::min(depth, limits.maxDepth));
+  bool full = init == TreeInit::kFull;
+  if (init == TreeInit::kRamped) {
+    int lo = std::min(2, depth);
+    depth = base::UniformIntRange(rng, lo, depth);
+    full = base::UniformInt(rng, 2) == 0;
+  }
+  return Generate(rng, depth, full, true, limits.maxSize);
+}
+
+TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits) {
+  TreeProgram p;
+  p.results[0] = RandomTree(rng, init, depth, limits);
+  p.results[1] = RandomTree(rng, init, depth, limits);
+  return p;
+}
+
+int SelectPoint(base::Rng& rng, const Tree& tree, PointSelection selection) {
+  KGP_ASSERT(!tree.empty());
+  auto n = static_cast<std::uint32_t>(tree.size());
+  if (selection == PointSelection::kUniform) return static_cast<int>(base::UniformInt(rng, n));
+  std::uint32_t functions = 0;
+  for (const Node& node : tree) functions += node.arity > 0 ? 1u : 0u;
+  bool function = functions > 0 && base::Bernoulli(rng, kKozaFunctionPointProbability);
+  std::uint32_t k = base::UniformInt(rng, function ? functions : n - functions);
+  return NthNode(tree, function, k);
+}
+
+bool CrossoverTrees(base::Rng& rng, Tree* a, Tree* b, const TreeLimits& limits, PointSelection selection) {
+  for (int attempt = 0; attempt < kOperatorAttempts; ++attempt) {
+    int i = SelectPoint(rng, *a, selection);
+    int j = SelectPoint(rng, *b, selection);
+    int sizeI = (*a)[static_cast<std::size_t>(i)].length + 1;
+    int sizeJ = (*b)[static_cast<std::size_t>(j)].length + 1;
+    if (!ReplacementFits(*a, i, sizeJ, SubtreeDepth(*b, j), limits) ||
+        !ReplacementFits(*b, j, sizeI, SubtreeDepth(*a, i), limits))
+      continue;
+    Tree childA = ReplaceSubtree(*a, i, *b, j);
+    Tree childB = ReplaceSubtree(*b, j, *a, i);
+    *a = std::move(childA);
+    *b = std::move(childB);
+    return true;
+  }
+  return false;
+}
+
+bool CrossoverPrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const TreeLimits& limits,
+                       PointSelection selection) {
+  std::size_t k = base::UniformInt(rng, 2);
+  return CrossoverTrees(rng, &a->results[k], &b->results[k], limits, selection);
+}
+
+void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection) {
+  int i = SelectPoint(rng, *tree, selection);
+  int replaced = (*tree)[static_cast<std::size_t>(i)].length + 1;
+  TreeLimits room;  // what the limits leave at point i
+  room.maxDepth = std::max(0, limits.maxDepth - NodeLevel(*tree, i));
+  room.maxSize = std::max(1, limits.maxSize - (static_cast<int>(tree->size()) - replaced));
+  Tree subtree = Generate(rng, std::min(depth, room.maxDepth), false, false, room.maxSize);
+  *tree = ReplaceSubtree(*tree, i, subtree, static_cast<int>(subtree.size()) - 1);
+}
+
+void MutateProgram(base::Rng& rng, TreeProgram* program, int depth, const TreeLimits& limits,
+                   PointSelection selection) {
+  std::size_t k = base::UniformInt(rng, 2);
+  MutateSubtree(rng, &program->results[k], depth, limits, selection);
+}
+
+}  // namespace kgp::gp

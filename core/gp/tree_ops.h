@@ -1,0 +1,69 @@
+// Random trees and the tree variation operators: subtree crossover and subtree mutation.
+//
+// Every operator keeps its result within TreeLimits. Terminals are drawn from 17 symbols with
+// equal probability: s0..s7, l0..l7 and one "random constant" symbol whose value is then drawn
+// uniformly from 0..8192 (Koza's ephemeral random constant). Functions are drawn uniformly
+// from the 10 of the function set.
+#ifndef KGP_GP_TREE_OPS_H
+#define KGP_GP_TREE_OPS_H
+
+#include <string_view>
+
+#include "core/base/rng.h"
+#include "core/gp/tree.h"
+
+namespace kgp::gp {
+
+/// How initial trees are built (Koza 1992).
+enum class TreeInit {
+  kFull,    ///< every leaf exactly at the initial depth (the paper's choice)
+  kGrow,    ///< a function root; below it, above the depth limit, a function or a terminal
+            ///< with odds 10 : 17 (one per symbol)
+  kRamped,  ///< ramped half-and-half: depth uniform in [min(2, d), d], full or grow by a coin
+};
+/// "full", "grow", "ramped".
+std::string_view TreeInitName(TreeInit init);
+
+/// How crossover and mutation points are chosen.
+enum class PointSelection {
+  kKoza,     ///< a function node with probability 0.9, a leaf with 0.1 (a leaf if no function)
+  kUniform,  ///< every node equally likely
+};
+/// "koza", "uniform".
+std::string_view PointSelectionName(PointSelection selection);
+
+/// Attempts a limited operator makes before giving up (the operand then stays unchanged).
+inline constexpr int kOperatorAttempts = 8;
+
+/// A random terminal node (see the header comment for the odds).
+Node RandomTerminal(base::Rng& rng);
+/// A random tree of the given method and depth (depth ≤ limits.maxDepth). A tree larger than
+/// limits.maxSize is drawn again, up to kOperatorAttempts times; then the depth is lowered by
+/// one and the draws repeat, so a tree within the limits always comes back.
+Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits);
+/// An individual: RandomTree for m1, then for m2.
+TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits);
+
+/// Index of a random node of `tree` under `selection`.
+int SelectPoint(base::Rng& rng, const Tree& tree, PointSelection selection);
+
+/// Single subtree-swapping crossover between *a and *b (the same result tree of two parents):
+/// a point is chosen in each and the subtrees are swapped. If either child breaks `limits`,
+/// new points are drawn, up to kOperatorAttempts times; if no attempt fits, both trees stay
+/// as they were. Returns true if the trees were crossed.
+bool CrossoverTrees(base::Rng& rng, Tree* a, Tree* b, const TreeLimits& limits, PointSelection selection);
+/// Crosses result tree k of *a and *b, k ∈ {m1, m2} drawn uniformly (one swap per crossover).
+bool CrossoverPrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const TreeLimits& limits,
+                       PointSelection selection);
+
+/// Subtree mutation: the subtree at a random point of *tree is replaced by a grown random
+/// subtree of depth ≤ `depth` (its root may be a terminal), drawn within what the limits leave at that point (so the result
+/// always fits: near the depth limit the new subtree is shallower, at worst a terminal).
+void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection);
+/// MutateSubtree on result tree k ∈ {m1, m2} drawn uniformly.
+void MutateProgram(base::Rng& rng, TreeProgram* program, int depth, const TreeLimits& limits,
+                   PointSelection selection);
+
+}  // namespace kgp::gp
+
+#endif

@@ -1,0 +1,233 @@
+#include "core/gp/tree_text.h"
+
+namespace kgp::gp {
+namespace {
+
+const char* const kResultNames[2] = {"m1", "m2"};
+
+void AppendTerminal(const Node& n, std::string* out) {
+  switch (n.op) {
+    case Op::kConst: break;
+    case Op::kSensor: *out += 's'; break;
+    case Op::kLight: *out += 'l'; break;
+    default: *out += OpName(n.op); break;  // ARG
+  }
+  *out += std::to_string(n.value);
+}
+
+void FormatAt(const Tree& tree, int index, const TreeSymbols& symbols, std::string* out) {
+  const Node& n = tree[static_cast<std::size_t>(index)];
+  if (n.op != Op::kCall && n.arity == 0) {
+    AppendTerminal(n, out);
+    return;
+  }
+  *out += '(';
+  *out += n.op == Op::kCall ? std::string_view(symbols.functions[static_cast<std::size_t>(n.value)].name) : OpName(n.op);
+  std::vector<int> children(n.arity);
+  int child = index - 1;
+  for (int c = n.arity - 1; c >= 0; --c) {
+    children[static_cast<std::size_t>(c)] = child;
+    child = SubtreeStart(tree, child) - 1;
+  }
+  for (int c : children) {
+    *out += ' ';
+    FormatAt(tree, c, symbols, out);
+  }
+  *out += ')';
+}
+
+std::string Suggestion(std::string_view name, const std::vector<std::string>& candidates) {
+  std::string guess = SuggestName(name, candidates);
+  return guess.empty() ? "" : " (did you mean '" + guess + "'?)";
+}
+
+// Reads "<letter><digits>" with the number in [0, count); false if `text` is not of that form.
+bool IndexedName(std::string_view text, std::string_view prefix, int count, std::int32_t* index) {
+  if (text.size() <= prefix.size() || text.substr(0, prefix.size()) != prefix) return false;
+  std::string_view digits = text.substr(prefix.size());
+  if (digits.size() > 1 && digits[0] == '0') return false;  // one spelling per index
+  Token t;
+  t.text = digits;
+  return NumberValue(t, count - 1, index) && count > 0;
+}
+
+class TreeParser {
+ public:
+  TreeParser(TextScanner* scanner, const TreeSymbols& symbols, base::Diagnostics* errors)
+      : scanner_(*scanner), symbols_(symbols), errors_(errors) {}
+
+  bool Parse(Tree* out) {
+    out->clear();
+    return Expr(0, out);
+  }
+
+ private:
+  bool Fail(const Token& at, std::string message) {
+    errors_->push_back(ErrorAt(at, std::move(message)));
+    return false;
+  }
+
+  // expr := terminal | "(" function expr* ")"
+  bool Expr(int level, Tree* out) {
+    Token t = scanner_.Next();
+    if (level > kMaxTreeDepth) return Fail(t, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
+    if (static_cast<int>(out->size()) >= kMaxTreeNodes)
+      return Fail(t, "the tree has more than " + std::to_string(kMaxTreeNodes) + " nodes");
+    if (t.kind == TokenKind::kLeftParen) return Call(t, level, out);
+    if (t.kind == TokenKind::kNumber) return Constant(t, out);
+    if (t.kind == TokenKind::kSymbol) return NamedTerminal(t, out);
+    return Fail(t, "expected a terminal or '(', found " + Describe(t));
+  }
+
+  bool Constant(const Token& t, Tree* out) {
+    std::int32_t v = 0;
+    if (!NumberValue(t, kMaxTreeConstant, &v))
+      return Fail(t, "expected a constant in 0.." + std::to_string(kMaxTreeConstant) + ", found " + Describe(t));
+    out->push_back(Terminal(Op::kConst, v));
+    return true;
+  }
+
+  bool NamedTerminal(const Token& t, Tree* out) {
+    std::int32_t i = 0;
+    if (IndexedName(t.text, "s", kInputsPerKind, &i)) out->push_back(Terminal(Op::kSensor, i));
+    else if (IndexedName(t.text, "l", kInputsPerKind, &i)) out->push_back(Terminal(Op::kLight, i));
+    else if (IndexedName(t.text, "ARG", symbols_.argCount, &i)) out->push_back(Terminal(Op::kArg, i));
+    else if (FunctionIndex(t.text) >= 0) return Fail(t, "'" + std::string(t.text) + "' is a function: write (" + std::string(t.text) + " ...)");
+    else return Fail(t, "unknown terminal " + Describe(t) + Suggestion(t.text, TerminalNames()));
+    return true;
+  }
+
+  // "(" function expr* ")", the "(" already read.
+  bool Call(const Token& open, int level, Tree* out) {
+    Token head = scanner_.Next();
+    if (head.kind != TokenKind::kSymbol) return Fail(head, "expected a function name after '(', found " + Describe(head));
+    int f = FunctionIndex(head.text);
+    if (f < 0) return Fail(head, "unknown function " + Describe(head) + Suggestion(head.text, FunctionNames()));
+    int arity = 0;
+    while (scanner_.Peek().kind != TokenKind::kRightParen && scanner_.Peek().kind != TokenKind::kEnd) {
+      if (!Expr(level + 1, out)) return false;
+      ++arity;
+    }
+    Token close = scanner_.Next();
+    if (close.kind != TokenKind::kRightParen)
+      return Fail(close, "expected ')' to close the '(' at line " + std::to_string(open.line) + ", column " +
+                             std::to_string(open.column) + ", found " + Describe(close));
+    int expected = f < kFunctionSetSize ? OpArity(FunctionOp(f)) : symbols_.functions[static_cast<std::size_t>(f - kFunctionSetSize)].arity;
+    if (arity != expected)
+      return Fail(head, "'" + std::string(head.text) + "' takes " + std::to_string(expected) + " argument" +
+                            (expected == 1 ? "" : "s") + ", found " + std::to_string(arity));
+    if (static_cast<int>(out->size()) >= kMaxTreeNodes)
+      return Fail(head, "the tree has more than " + std::to_string(kMaxTreeNodes) + " nodes");
+    if (f < kFunctionSetSize) AppendFunction(out, FunctionOp(f), arity);
+    else AppendFunction(out, Op::kCall, arity, f - kFunctionSetSize);
+    return true;
+  }
+
+  // Functions are numbered: the function set 0..9, then symbols_.functions; −1 if unknown.
+  int FunctionIndex(std::string_view name) const {
+    Op op = FunctionByName(name);
+    if (op != Op::kCount) return static_cast<int>(op) - static_cast<int>(kFirstFunction);
+    for (std::size_t i = 0; i < symbols_.functions.size(); ++i)
+      if (symbols_.functions[i].name == name) return kFunctionSetSize + static_cast<int>(i);
+    return -1;
+  }
+  static Op FunctionOp(int f) { return static_cast<Op>(static_cast<int>(kFirstFunction) + f); }
+
+  std::vector<std::string> FunctionNames() const {
+    std::vector<std::string> names;
+    for (int f = 0; f < kFunctionSetSize; ++f) names.emplace_back(OpName(FunctionOp(f)));
+    for (const FunctionSignature& s : symbols_.functions) names.push_back(s.name);
+    return names;
+  }
+
+  std::vector<std::string> TerminalNames() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < kInputsPerKind; ++i) names.push_back("s" + std::to_string(i));
+    for (int i = 0; i < kInputsPerKind; ++i) names.push_back("l" + std::to_string(i));
+    for (int i = 0; i < symbols_.argCount; ++i) names.push_back("ARG" + std::to_string(i));
+    return names;
+  }
+
+  TextScanner& scanner_;
+  const TreeSymbols& symbols_;
+  base::Diagnostics* errors_;
+};
+
+// "(" ("m1" | "m2") expr ")"; *which receives 0 or 1.
+bool ParseResultForm(TextScanner* scanner, const TreeSymbols& symbols, int* which, Tree* tree, base::Diagnostics* errors) {
+  Token open = scanner->Next();
+  auto fail = [&](const Token& at, std::string message) {
+    errors->push_back(ErrorAt(at, std::move(message)));
+    return false;
+  };
+  if (open.kind != TokenKind::kLeftParen) return fail(open, "expected '(m1 ...)' or '(m2 ...)', found " + Describe(open));
+  Token head = scanner->Next();
+  if (head.kind != TokenKind::kSymbol || (head.text != "m1" && head.text != "m2"))
+    return fail(head, "expected m1 or m2 after '(', found " + Describe(head));
+  *which = head.text == "m1" ? 0 : 1;
+  if (!ParseTree(scanner, symbols, tree, errors)) return false;
+  Token close = scanner->Next();
+  if (close.kind != TokenKind::kRightParen)
+    return fail(close, "expected ')' after the " + std::string(head.text) + " tree, found " + Describe(close));
+  return true;
+}
+
+}  // namespace
+
+std::string FormatTree(const Tree& tree, const TreeSymbols& symbols) {
+  std::string out;
+  if (!tree.empty()) FormatAt(tree, static_cast<int>(tree.size()) - 1, symbols, &out);
+  return out;
+}
+
+std::string FormatTreeProgram(const TreeProgram& program, const TreeSymbols& symbols) {
+  std::string out;
+  for (int k = 0; k < 2; ++k) {
+    out += '(';
+    out += kResultNames[k];
+    out += ' ';
+    out += FormatTree(program.results[static_cast<std::size_t>(k)], symbols);
+    out += ")\n";
+  }
+  return out;
+}
+
+bool ParseTree(TextScanner* scanner, const TreeSymbols& symbols, Tree* out, base::Diagnostics* errors) {
+  return TreeParser(scanner, symbols, errors).Parse(out);
+}
+
+bool ParseTreeProgram(std::string_view text, const TreeLimits& limits, TreeProgram* out, base::Diagnostics* errors,
+                      const TreeSymbols& symbols) {
+  TextScanner scanner(text, false);
+  TreeProgram program;
+  Token seen[2];
+  bool have[2] = {false, false};
+  while (scanner.Peek().kind != TokenKind::kEnd) {
+    Token start = scanner.Peek();
+    int k = 0;
+    Tree tree;
+    if (!ParseResultForm(&scanner, symbols, &k, &tree, errors)) return false;
+    std::string problem = ValidateTree(tree, limits, symbols);
+    if (have[k]) {
+      problem = "a second " + std::string(kResultNames[k]) + " tree (the first is at line " + std::to_string(seen[k].line) + ")";
+    } else if (!problem.empty()) {
+      problem = "the " + std::string(kResultNames[k]) + " tree has " + problem;
+    }
+    if (!problem.empty()) {
+      errors->push_back(ErrorAt(start, problem));
+      return false;
+    }
+    program.results[static_cast<std::size_t>(k)] = std::move(tree);
+    have[k] = true;
+    seen[k] = start;
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (have[k]) continue;
+    errors->push_back(ErrorAt(scanner.Peek(), "missing the (" + std::string(kResultNames[k]) + " ...) tree"));
+    return false;
+  }
+  *out = std::move(program);
+  return true;
+}
+
+}  // namespace kgp::gp

@@ -1,0 +1,43 @@
+// Tree programs as text: S-expressions with both result trees labelled (docs/gp-methods.md).
+//
+//   (m1 (Add s0 (Div l3 120)))
+//   (m2 (IFLTE s2 s3 (Sub s0 l1) 8192))
+//
+// Canonical text is one line per result tree, m1 first, single spaces, ending in a newline;
+// the parser also accepts any layout, either order and ';' comments. Formatting is exact:
+// ParseTreeProgram(FormatTreeProgram(p)) == p, and FormatTreeProgram of canonical text's
+// parse gives the text back. Calls print as (NAME arg...) and arguments as ARG0, ARG1..., so
+// methods with function definitions can put "(defun ADF0 (ARG0 ARG1) body)" forms before the
+// result trees, reusing FormatTree and ParseTree with their TreeSymbols.
+#ifndef KGP_GP_TREE_TEXT_H
+#define KGP_GP_TREE_TEXT_H
+
+#include <string>
+#include <string_view>
+
+#include "core/base/diagnostic.h"
+#include "core/gp/text_scanner.h"
+#include "core/gp/tree.h"
+
+namespace kgp::gp {
+
+/// One tree as an expression: "s0", "120", "(Add s0 (Div l3 120))". Calls are named by
+/// `symbols`.
+std::string FormatTree(const Tree& tree, const TreeSymbols& symbols = {});
+/// The whole program: "(m1 <tree>)\n(m2 <tree>)\n".
+std::string FormatTreeProgram(const TreeProgram& program, const TreeSymbols& symbols = {});
+
+/// Parses one expression from `scanner` into *out (replacing it).
+///   expr := terminal | "(" function expr* ")"
+/// Terminals: s0..s7, l0..l7, constants 0..8192, ARG0..ARG<argCount−1>; functions: the tree
+/// function set and `symbols`' functions, each with its exact arity. Nesting deeper than
+/// kMaxTreeDepth or more than kMaxTreeNodes nodes is an error. False with one located error.
+bool ParseTree(TextScanner* scanner, const TreeSymbols& symbols, Tree* out, base::Diagnostics* errors);
+/// Parses program text (both result trees, each exactly once) and checks `limits`; on failure
+/// returns false with one located error and leaves *out unchanged.
+bool ParseTreeProgram(std::string_view text, const TreeLimits& limits, TreeProgram* out, base::Diagnostics* errors,
+                      const TreeSymbols& symbols = {});
+
+}  // namespace kgp::gp
+
+#endif

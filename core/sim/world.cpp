@@ -1,0 +1,405 @@
+#include "core/sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/base/assert.h"
+#include "core/base/det_math.h"
+#include "core/base/hash.h"
+#include "core/sim/physics.h"
+#include "core/sim/world_impl.h"
+
+namespace kgp::sim {
+namespace {
+
+constexpr double kTouchToleranceMm = 0.5;  // a body this close to another counts as touching
+constexpr double kSafetyMarginMm = 1.0;    // free-space shortcut only with this much room to spare
+constexpr double kContactStepMm = 1.0;     // longest move of a robot in one Box2D sub-step
+
+double Clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+}  // namespace
+
+World::Impl::Impl(const WorldDef& def)
+    : physics(std::make_unique<Physics>(def.size, def.khepera)),
+      sensors(MakeSensorGeometry(def.khepera)),
+      radius(def.khepera.diameter * 0.5) {
+  double maxTravel = def.khepera.maxCommand * def.khepera.speedPerUnit * (1 + def.noise.motor) * def.stepMs * 0.001;
+  double sensing = 0;
+  for (int i = 0; i < kSensorCount; ++i) sensing = Max(sensing, Length(sensors.pos[i]));
+  gatherRadius = Max(radius + maxTravel + kSafetyMarginMm, sensing + sensors.maxRayLength) + 1;
+}
+
+World::World(const WorldDef& def, std::uint64_t seed) : def_(def), seed_(seed), impl_(std::make_unique<Impl>(def)) {
+  def_.objects.clear();
+  def_.robots.clear();
+  for (const ObjectDef& o : def.objects) AddObject(o);
+  for (const RobotDef& r : def.robots) AddRobot(r);
+  loading_ = false;
+  RefreshAfterEdit();
+}
+
+World::~World() = default;
+
+// --- Robots -----------------------------------------------------------------------------------
+
+RobotId World::RobotAt(std::size_t i) const {
+  KGP_ASSERT(i < robotOrder_.size());
+  return robotOrder_[i];
+}
+
+const RobotState* World::FindRobot(RobotId id) const {
+  if (id.index >= impl_->robots.size()) return nullptr;
+  const RobotSlot& s = impl_->robots[id.index];
+  return s.alive && s.generation == id.generation ? &s.state : nullptr;
+}
+
+const RobotState& World::Robot(RobotId id) const {
+  const RobotState* s = FindRobot(id);
+  KGP_ASSERT(s != nullptr);
+  return *s;
+}
+
+static std::size_t FreeSlot(std::vector<RobotSlot>& slots) {
+  for (std::size_t i = 0; i < slots.size(); ++i)
+    if (!slots[i].alive) return i;
+  slots.emplace_back();
+  return slots.size() - 1;
+}
+
+RobotId World::AddRobot(const RobotDef& def) {
+  Impl& w = *impl_;
+  std::size_t index = FreeSlot(w.robots);
+  RobotSlot& s = w.robots[index];
+  s.alive = true;
+  s.state = RobotState{};
+  s.state.pose = {def.pos, base::WrapAngle(def.heading * base::kDegToRad)};
+  std::string key = "robot." + std::to_string(w.robotSerial++);
+  s.motorRng = base::MakeRng(seed_, key + ".motor");
+  s.irRng = base::MakeRng(seed_, key + ".ir");
+  s.lightRng = base::MakeRng(seed_, key + ".light");
+  s.body = w.physics->AddRobot(s.state.pose);
+  s.bodyStale = false;
+  s.parked = false;
+  RobotId id{static_cast<std::uint32_t>(index), s.generation};
+  robotOrder_.push_back(id);
+  RefreshAfterEdit();
+  return id;
+}
+
+bool World::RemoveRobot(RobotId id) {
+  if (!FindRobot(id)) return false;
+  RobotSlot& s = impl_->robots[id.index];
+  impl_->physics->Remove(s.body);
+  s.alive = false;
+  ++s.generation;
+  robotOrder_.erase(std::find(robotOrder_.begin(), robotOrder_.end(), id));
+  RefreshAfterEdit();
+  return true;
+}
+
+bool World::SetRobotPose(RobotId id, Vec2 pos, double headingDeg) {
+  if (!FindRobot(id)) return false;
+  RobotSlot& s = impl_->robots[id.index];
+  s.state.pose = {pos, base::WrapAngle(headingDeg * base::kDegToRad)};
+  impl_->physics->SetPose(s.body, s.state.pose);
+  s.bodyStale = false;
+  s.parked = false;
+  RefreshAfterEdit();
+  return true;
+}
+
+bool World::SetMotors(RobotId id, MotorCommand command) {
+  if (!FindRobot(id)) return false;
+  double m = def_.khepera.maxCommand;
+  impl_->robots[id.index].state.command = {Clamp(command.left, -m, m), Clamp(command.right, -m, m)};
+  return true;
+}
+
+// --- Objects ----------------------------------------------------------------------------------
+
+ObjectId World::AddObject(const ObjectDef& def) {
+  Impl& w = *impl_;
+  std::size_t index = 0;
+  while (index < w.objects.size() && w.objects[index].alive) ++index;
+  if (index == w.objects.size()) w.objects.emplace_back();
+  ObjectSlot& o = w.objects[index];
+  o.alive = true;
+  o.def = def;
+  o.solid = MakeSolid(def);
+  o.solid.object = static_cast<int>(index);
+  o.order = w.objectSerial++;
+  o.body = IsObstacle(def.type) ? w.physics->AddObject(def) : -1;
+  RefreshAfterEdit();
+  return {static_cast<std::uint32_t>(index), o.generation};
+}
+
+const ObjectDef* World::FindObject(ObjectId id) const {
+  if (id.index >= impl_->objects.size()) return nullptr;
+  const ObjectSlot& o = impl_->objects[id.index];
+  return o.alive && o.generation == id.generation ? &o.def : nullptr;
+}
+
+bool World::RemoveObject(ObjectId id) {
+  if (!FindObject(id)) return false;
+  ObjectSlot& o = impl_->objects[id.index];
+  if (o.body >= 0) impl_->physics->Remove(o.body);
+  o.alive = false;
+  o.body = -1;
+  ++o.generation;
+  RefreshAfterEdit();
+  return true;
+}
+
+bool World::MoveObject(ObjectId id, Vec2 pos, double angleDeg) {
+  if (!FindObject(id)) return false;
+  ObjectSlot& o = impl_->objects[id.index];
+  o.def.pos = pos;
+  o.def.angle = angleDeg;
+  o.solid = MakeSolid(o.def);
+  o.solid.object = static_cast<int>(id.index);
+  if (o.body >= 0) impl_->physics->SetPose(o.body, {pos, angleDeg * base::kDegToRad});
+  RefreshAfterEdit();
+  return true;
+}
+
+std::vector<ObjectId> World::Objects() const {
+  std::vector<std::pair<std::uint64_t, ObjectId>> live;
+  for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
+    const ObjectSlot& o = impl_->objects[i];
+    if (o.alive) live.push_back({o.order, {static_cast<std::uint32_t>(i), o.generation}});
+  }
+  std::sort(live.begin(), live.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ObjectId> ids;
+  for (const auto& p : live) ids.push_back(p.second);
+  return ids;
+}
+
+// --- Stepping ---------------------------------------------------------------------------------
+
+void World::ApplyMotorNoise() {
+  const KheperaDef& k = def_.khepera;
+  const double m = def_.noise.motor;
+  for (RobotId id : robotOrder_) {
+    RobotSlot& s = impl_->robots[id.index];
+    double noiseLeft = 1, noiseRight = 1;
+    if (m > 0) {
+      noiseLeft = base::UniformNoise(s.motorRng, 1 - m, 1 + m);
+      noiseRight = base::UniformNoise(s.motorRng, 1 - m, 1 + m);
+    }
+    double left = s.state.command.left * k.speedPerUnit * noiseLeft;
+    double right = s.state.command.right * k.speedPerUnit * noiseRight;
+    s.state.wheelSpeed[0] = left;
+    s.state.wheelSpeed[1] = right;
+    s.speed = 0.5 * (left + right);
+    s.turnRate = (right - left) / k.wheelBase;
+  }
+}
+
+// Box2D is needed only where a body could touch another during this step: a robot whose
+// travel (at most |speed| dt) reaches within the safety margin of a wall or an object, two
+// robots whose reaches meet, a box still sliding. Those robots are integrated by Box2D; the
+// others, which nothing can reach this step, are integrated directly (several times faster).
+// The choice depends only on the state, so it is deterministic like everything else.
+bool World::PlanPhysics() {
+  Impl& w = *impl_;
+  const double dt = StepSeconds();
+  bool boxMoving = false;
+  for (const ObjectSlot& o : w.objects)
+    if (o.alive && o.def.type == ObjectType::kBox && w.physics->IsMoving(o.body)) boxMoving = true;
+  bool any = boxMoving;
+  for (std::size_t a = 0; a < robotOrder_.size(); ++a) {
+    RobotSlot& ra = w.robots[robotOrder_[a].index];
+    double reachA = std::fabs(ra.speed) * dt;
+    // A sliding box moves no faster than a robot pushed it: allow it a robot's full reach.
+    double boxReach = boxMoving ? w.gatherRadius - w.radius : 0;
+    ra.usesPhysics = false;
+    if (ra.clearance < reachA + boxReach + kSafetyMarginMm) ra.usesPhysics = true;
+  }
+  for (std::size_t a = 0; a < robotOrder_.size(); ++a) {
+    RobotSlot& ra = w.robots[robotOrder_[a].index];
+    double reachA = std::fabs(ra.speed) * dt;
+    for (std::size_t b = a + 1; b < robotOrder_.size(); ++b) {
+      RobotSlot& rb = w.robots[robotOrder_[b].index];
+      double gap = Length(ra.state.pose.pos - rb.state.pose.pos) - 2 * w.radius;
+      if (gap < reachA + std::fabs(rb.speed) * dt + kSafetyMarginMm) ra.usesPhysics = rb.usesPhysics = true;
+    }
+    any = any || ra.usesPhysics;
+  }
+  return any;
+}
+
+// Both integrators use the same scheme (velocity along the heading at the start of each
+// sub-step, then the turn), so a robot moves the same way whichever path a step takes.
+void World::MoveKinematic(std::size_t slot, double h, int substeps) {
+  RobotSlot& s = impl_->robots[slot];
+  Pose& p = s.state.pose;
+  for (int i = 0; i < substeps; ++i) {
+    Rot r = MakeRot(p.heading);
+    p.pos.x += s.speed * r.c * h;
+    p.pos.y += s.speed * r.s * h;
+    p.heading += s.turnRate * h;
+  }
+  p.heading = base::WrapAngle(p.heading);
+  s.bodyStale = true;
+}
+
+// Robots flagged by PlanPhysics move in Box2D; the others are parked there where they stand
+// (asleep, as obstacles nothing will reach) and move by kinematics.
+void World::MovePhysics(double h, int substeps, std::vector<char>* touched) {
+  Impl& w = *impl_;
+  for (RobotId id : robotOrder_) {
+    RobotSlot& s = w.robots[id.index];
+    if (s.usesPhysics && (s.bodyStale || s.parked)) w.physics->SetPose(s.body, s.state.pose);
+    if (!s.usesPhysics && (s.bodyStale || !s.parked)) w.physics->Park(s.body, s.state.pose);
+    s.parked = !s.usesPhysics;
+    s.bodyStale = false;
+  }
+  for (int i = 0; i < substeps; ++i) {
+    for (RobotId id : robotOrder_) {
+      const RobotSlot& s = w.robots[id.index];
+      if (!s.usesPhysics) continue;
+      Rot r = MakeRot(w.physics->GetPose(s.body).heading);
+      w.physics->SetVelocity(s.body, {s.speed * r.c, s.speed * r.s}, s.turnRate);
+    }
+    w.physics->Step(h);
+    for (RobotId id : robotOrder_)
+      if (w.robots[id.index].usesPhysics && w.physics->IsTouching(w.robots[id.index].body)) (*touched)[id.index] = 1;
+  }
+  for (RobotId id : robotOrder_) {
+    RobotSlot& s = w.robots[id.index];
+    if (!s.usesPhysics) {
+      MoveKinematic(id.index, h, substeps);
+      continue;
+    }
+    s.state.pose = w.physics->GetPose(s.body);
+    s.state.pose.heading = base::WrapAngle(s.state.pose.heading);
+    ++counters_.physicsRobotSteps;
+  }
+  for (std::size_t k = 0; k < w.objects.size(); ++k) {
+    ObjectSlot& o = w.objects[k];
+    if (!o.alive || o.def.type != ObjectType::kBox) continue;
+    Pose p = w.physics->GetPose(o.body);
+    o.def.pos = p.pos;
+    o.def.angle = base::WrapAngle(p.heading) * base::kRadToDeg;
+    o.solid = MakeSolid(o.def);
+    o.solid.object = static_cast<int>(k);
+  }
+}
+
+// Clearances, collision flag and fresh sensor readings of one robot where it now stands.
+void World::Observe(std::size_t slot, bool touched) {
+  Impl& w = *impl_;
+  RobotSlot& s = w.robots[slot];
+  std::vector<Solid>& solids = w.scratchSolids;
+  GatherSolids(w, def_, s.state.pose.pos, w.gatherRadius, static_cast<int>(slot), true, &solids);
+  double toObjects = 0, toAnything = 0;
+  Clearances(s.state.pose.pos, w.radius, def_.size, solids, &toObjects, &toAnything);
+  s.clearance = Min(toObjects, w.gatherRadius - w.radius);
+  s.state.collided = touched || toAnything <= kTouchToleranceMm;
+  double ir[kSensorCount], light[kSensorCount];
+  SenseRaw(w, def_, s.state.pose, static_cast<int>(slot), solids, ir, light);
+  s.state.sensors = Quantize(ir, light, def_.noise, &s.irRng, &s.lightRng);
+}
+
+void World::FinishStep(const std::vector<char>& touched) {
+  for (RobotId id : robotOrder_) {
+    Observe(id.index, touched[id.index] != 0);
+    RobotState& r = impl_->robots[id.index].state;
+    if (r.collided) ++r.collisions;
+  }
+}
+
+void World::Step() {
+  Impl& w = *impl_;
+  const int substeps = def_.substeps < 1 ? 1 : def_.substeps;
+  const double h = StepSeconds() / substeps;
+  ApplyMotorNoise();
+  std::vector<Vec2> before;
+  before.reserve(robotOrder_.size());
+  for (RobotId id : robotOrder_) before.push_back(w.robots[id.index].state.pose.pos);
+  std::vector<char> touched(w.robots.size(), 0);
+  if (PlanPhysics()) {
+    // Box2D finds contacts only once bodies overlap, so near contacts it takes sub-steps short
+    // enough that no robot moves more than kContactStepMm in one (penetration stays shallow).
+    double fastest = 0;
+    for (RobotId id : robotOrder_) fastest = Max(fastest, std::fabs(w.robots[id.index].speed));
+    int fine = static_cast<int>(std::ceil(fastest * StepSeconds() / kContactStepMm));
+    int physicsSubsteps = fine > substeps ? fine : substeps;
+    MovePhysics(StepSeconds() / physicsSubsteps, physicsSubsteps, &touched);
+    ++counters_.physicsSteps;
+  } else {
+    for (RobotId id : robotOrder_) MoveKinematic(id.index, h, substeps);
+  }
+  for (std::size_t i = 0; i < robotOrder_.size(); ++i) {
+    RobotState& r = w.robots[robotOrder_[i].index].state;
+    r.distance += Length(r.pose.pos - before[i]);
+  }
+  FinishStep(touched);
+  ++counters_.steps;
+}
+
+void World::RefreshAfterEdit() {
+  if (loading_) return;
+  impl_->grid.Build(def_.size, impl_->objects);
+  for (RobotId id : robotOrder_) Observe(id.index, false);
+}
+
+// --- The world as a whole ---------------------------------------------------------------------
+
+WorldDef World::ToDef() const {
+  WorldDef out = def_;
+  for (ObjectId id : Objects()) out.objects.push_back(*FindObject(id));
+  for (RobotId id : robotOrder_) {
+    const Pose& p = Robot(id).pose;
+    out.robots.push_back({p.pos, p.heading * base::kRadToDeg});
+  }
+  return out;
+}
+
+SensorReadings World::SenseAt(RobotId id, const Pose& pose) const {
+  KGP_ASSERT(FindRobot(id) != nullptr);
+  const Impl& w = *impl_;
+  std::vector<Solid> solids;
+  GatherSolids(w, def_, pose.pos, w.gatherRadius, static_cast<int>(id.index), true, &solids);
+  double ir[kSensorCount], light[kSensorCount];
+  SenseRaw(w, def_, pose, static_cast<int>(id.index), solids, ir, light);
+  return Quantize(ir, light, NoiseDef{0, 0, 0}, nullptr, nullptr);
+}
+
+double World::ClearanceAt(RobotId id, Vec2 pos, double horizon) const {
+  const Impl& w = *impl_;
+  std::vector<Solid> solids;
+  int self = FindRobot(id) ? static_cast<int>(id.index) : -1;
+  GatherSolids(w, def_, pos, horizon + w.radius, self, true, &solids);
+  double toObjects = 0, toAnything = 0;
+  Clearances(pos, w.radius, def_.size, solids, &toObjects, &toAnything);
+  return Min(toAnything, horizon);
+}
+
+std::uint64_t World::StateHash() const {
+  base::Hasher h;
+  h.Add(static_cast<std::int64_t>(counters_.steps));
+  for (RobotId id : robotOrder_) {
+    const RobotState& r = Robot(id);
+    h.Add(r.pose.pos.x);
+    h.Add(r.pose.pos.y);
+    h.Add(r.pose.heading);
+    h.Add(r.distance);
+    h.Add(static_cast<std::int64_t>(r.collisions));
+    for (int i = 0; i < kSensorCount; ++i) {
+      h.Add(r.sensors.ir[i]);
+      h.Add(r.sensors.light[i]);
+    }
+  }
+  for (ObjectId id : Objects()) {
+    const ObjectDef& o = *FindObject(id);
+    h.Add(o.pos.x);
+    h.Add(o.pos.y);
+    h.Add(o.angle);
+  }
+  return h.Digest();
+}
+
+}  // namespace kgp::sim

@@ -1,0 +1,290 @@
+// Scene queries and the sensor models of sim::World.
+#include <cmath>
+
+#include "core/base/det_math.h"
+#include "core/sim/world_impl.h"
+
+namespace kgp::sim {
+namespace {
+
+constexpr double kIrNoiseFloor = 7;  // readings under this are replaced by U{0..6}
+
+// Distance along `dir` from `p` (inside the arena) to the nearest wall.
+double RayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
+  double t = kNoHit;
+  if (dir.x < 0) t = Min(t, p.x / -dir.x);
+  if (dir.x > 0) t = Min(t, (arena.x - p.x) / dir.x);
+  if (dir.y < 0) t = Min(t, p.y / -dir.y);
+  if (dir.y > 0) t = Min(t, (arena.y - p.y) / dir.y);
+  return t < 0 ? 0 : t;
+}
+
+double RaySolid(Vec2 p, Vec2 dir, const Solid& s, double maxT) {
+  return s.isCircle ? RayCircle(p, dir, s.circle, maxT) : RayRect(p, dir, s.rect, maxT);
+}
+
+double DistanceToSolid(Vec2 p, const Solid& s) {
+  return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
+}
+
+bool IsStaticObstacle(const ObjectSlot& o) {
+  return o.alive && IsObstacle(o.def.type) && o.def.type != ObjectType::kBox;
+}
+
+// Whether any ray of a sensor at `p` facing `axis` could reach the solid: it must lie within
+// reach and not wholly behind the sensor (every ray points forward of the sensor's plane).
+bool MaybeInView(Vec2 p, Vec2 axis, double reach, const Solid& s) {
+  Vec2 d = s.center - p;
+  double r = s.boundRadius + reach;
+  return LengthSquared(d) < r * r && Dot(d, axis) > -s.boundRadius;
+}
+
+double IrValue(const World::Impl& w, const WorldDef& def, Vec2 p, Rot rot, int i,
+               const std::vector<Solid>& solids) {
+  const SensorGeometry& g = w.sensors;
+  constexpr int kMaxCandidates = 32;
+  const Solid* candidates[kMaxCandidates];
+  int n = 0;
+  Vec2 axis = Rotate(rot, g.axis[i]);
+  for (const Solid& s : solids) {
+    if (!MaybeInView(p, axis, g.maxRayLength, s)) continue;
+    if (n == kMaxCandidates) {  // a crowded spot: test every solid
+      n = -1;
+      break;
+    }
+    candidates[n++] = &s;
+  }
+  double value = 0;
+  for (const SensorRay& ray : g.rays[i]) {
+    Vec2 dir = Rotate(rot, ray.dir);
+    double maxT = (g.inset[i] + kIrReachMm) / ray.cosOffset;
+    double t = Min(RayWalls(p, dir, def.size), maxT + 1);
+    if (n >= 0) {
+      for (int k = 0; k < n; ++k) t = Min(t, RaySolid(p, dir, *candidates[k], maxT));
+    } else {
+      for (const Solid& s : solids) t = Min(t, RaySolid(p, dir, s, maxT));
+    }
+    if (t > maxT) continue;
+    value += ray.weight * IrResponse(t * ray.cosOffset - g.inset[i]);
+  }
+  return value;
+}
+
+bool Occluded(Vec2 p, Vec2 lamp, int emitter, const std::vector<Solid>& solids) {
+  Vec2 d = lamp - p;
+  double dist = Length(d);
+  if (dist <= 0) return false;
+  Vec2 dir = (1.0 / dist) * d;
+  for (const Solid& s : solids)
+    if (s.object != emitter && RaySolid(p, dir, s, dist) < dist - 1e-6) return true;
+  return false;
+}
+
+double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis,
+                  const std::vector<Solid>& solids) {
+  double value = kLightDark;
+  for (std::size_t k = 0; k < w.objects.size(); ++k) {
+    const ObjectSlot& o = w.objects[k];
+    if (!o.alive || !EmitsLight(o.def.type)) continue;
+    Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(p, o.solid.rect);
+    Vec2 d = source - p;
+    double dist = Length(d);
+    if (dist >= o.def.range) continue;
+    double cosAngle = dist > 1e-9 ? Dot(axis, d) / dist : 1.0;
+    double drop = LightDrop(dist, cosAngle, o.def.intensity, o.def.range);
+    if (drop <= 0) continue;
+    if (def.lightOcclusion && Occluded(p, source, static_cast<int>(k), solids)) continue;
+    value -= drop;
+  }
+  return value < kLightBrightest ? kLightBrightest : value;
+}
+
+std::int32_t RoundToInt(double v) { return static_cast<std::int32_t>(std::floor(v + 0.5)); }
+
+std::int32_t ClampReading(double v, double hi) {
+  if (v < 0) v = 0;
+  if (v > hi) v = hi;
+  return RoundToInt(v);
+}
+
+}  // namespace
+
+// --- StaticGrid -------------------------------------------------------------------------------
+
+int StaticGrid::CellX(double x) const {
+  int c = static_cast<int>(std::floor((x - origin_.x) / kCellMm));
+  return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
+}
+
+int StaticGrid::CellY(double y) const {
+  int c = static_cast<int>(std::floor((y - origin_.y) / kCellMm));
+  return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
+}
+
+void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
+  const double margin = 2 * kCellMm;  // objects may stick out of the arena a little
+  origin_ = {-margin, -margin};
+  nx_ = static_cast<int>(std::ceil((arena.x + 2 * margin) / kCellMm));
+  ny_ = static_cast<int>(std::ceil((arena.y + 2 * margin) / kCellMm));
+  // Two passes over the obstacles: count per cell, then fill (a compact CSR layout).
+  std::vector<std::vector<int>> lists(static_cast<std::size_t>(nx_) * ny_);
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    if (!IsStaticObstacle(objects[k])) continue;
+    const Solid& s = objects[k].solid;
+    Vec2 lo{s.center.x - s.boundRadius, s.center.y - s.boundRadius};
+    Vec2 hi{s.center.x + s.boundRadius, s.center.y + s.boundRadius};
+    for (int y = CellY(lo.y); y <= CellY(hi.y); ++y)
+      for (int x = CellX(lo.x); x <= CellX(hi.x); ++x)
+        lists[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(k));
+  }
+  cellStart_.assign(lists.size() + 1, 0);
+  items_.clear();
+  for (std::size_t c = 0; c < lists.size(); ++c) {
+    items_.insert(items_.end(), lists[c].begin(), lists[c].end());
+    cellStart_[c + 1] = static_cast<int>(items_.size());
+  }
+  stamp_.assign(objects.size(), 0);
+  queryId_ = 0;
+}
+
+void StaticGrid::Query(Vec2 lo, Vec2 hi, std::vector<int>* out) const {
+  if (items_.empty()) return;
+  if (++queryId_ == 0) {  // wrapped: reset the stamps
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    queryId_ = 1;
+  }
+  for (int y = CellY(lo.y); y <= CellY(hi.y); ++y) {
+    for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) {
+      std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
+        int k = items_[i];
+        if (stamp_[k] == queryId_) continue;
+        stamp_[k] = queryId_;
+        out->push_back(k);
+      }
+    }
+  }
+}
+
+// --- Shapes and queries ---------------------------------------------------------------------
+
+Solid MakeSolid(const ObjectDef& def) {
+  Solid s;
+  s.center = def.pos;
+  if (def.type == ObjectType::kCork) {
+    s.isCircle = true;
+    s.circle = {def.pos, def.radius};
+    s.boundRadius = def.radius;
+  } else {
+    s.rect = {def.pos, 0.5 * def.size, MakeRot(def.angle * base::kDegToRad)};
+    s.boundRadius = Length(s.rect.half);
+  }
+  return s;
+}
+
+Solid MakeRobotSolid(Vec2 pos, double radius, int robotSlot) {
+  Solid s;
+  s.isCircle = true;
+  s.circle = {pos, radius};
+  s.center = pos;
+  s.boundRadius = radius;
+  s.robot = robotSlot;
+  return s;
+}
+
+SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
+  SensorGeometry g;
+  const double radius = k.diameter * 0.5;
+  const int n = k.irRays < 1 ? 1 : k.irRays;
+  for (int i = 0; i < kSensorCount; ++i) {
+    const SensorMount& m = SensorMountAt(i);
+    g.pos[i] = m.pos;
+    Rot facing = MakeRot(m.facingDeg * base::kDegToRad);
+    g.axis[i] = Rotate(facing, {1, 0});
+    g.inset[i] = radius - Dot(m.pos, g.axis[i]);
+    // Rays spread evenly across the cone, weighted 1, 2, ..., 2, 1 (a triangular profile).
+    double total = 0;
+    for (int r = 0; r < n; ++r) {
+      double offsetDeg = n == 1 ? 0 : -k.irConeDeg + 2 * k.irConeDeg * r / (n - 1);
+      double weight = 1 + ((n - 1) / 2.0 - std::fabs(r - (n - 1) / 2.0));
+      Rot off = MakeRot(offsetDeg * base::kDegToRad);
+      g.rays[i].push_back({Rotate(facing, Rotate(off, {1, 0})), off.c, weight});
+      total += weight;
+      double length = (g.inset[i] + kIrReachMm) / off.c;
+      if (length > g.maxRayLength) g.maxRayLength = length;
+    }
+    for (SensorRay& ray : g.rays[i]) ray.weight /= total;
+  }
+  return g;
+}
+
+void GatherSolids(const World::Impl& w, const WorldDef& def, Vec2 center, double radius, int self,
+                  bool withRobots, std::vector<Solid>* out) {
+  out->clear();
+  w.scratchSlots.clear();
+  w.grid.Query({center.x - radius, center.y - radius}, {center.x + radius, center.y + radius}, &w.scratchSlots);
+  for (int k : w.scratchSlots) out->push_back(w.objects[k].solid);
+  for (const ObjectSlot& o : w.objects)
+    if (o.alive && o.def.type == ObjectType::kBox && DistanceToSolid(center, o.solid) < radius)
+      out->push_back(o.solid);
+  if (!withRobots) return;
+  for (std::size_t r = 0; r < w.robots.size(); ++r) {
+    const RobotSlot& other = w.robots[r];
+    if (!other.alive || static_cast<int>(r) == self) continue;
+    Solid s = MakeRobotSolid(other.state.pose.pos, w.radius, static_cast<int>(r));
+    if (DistanceToCircle(center, s.circle) < radius) out->push_back(s);
+  }
+  (void)def;
+}
+
+void Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& solids, double* toObjects,
+                double* toAnything) {
+  double objects = Min(Min(p.x, arena.x - p.x), Min(p.y, arena.y - p.y));
+  double robots = kNoHit;
+  for (const Solid& s : solids) {
+    double d = DistanceToSolid(p, s);
+    if (s.robot >= 0) robots = Min(robots, d);
+    else objects = Min(objects, d);
+  }
+  *toObjects = objects - radius;
+  *toAnything = Min(objects, robots) - radius;
+}
+
+void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int self,
+              const std::vector<Solid>& solids, double ir[kSensorCount], double light[kSensorCount]) {
+  Rot rot = MakeRot(pose.heading);
+  // IR is zero everywhere unless something is within reach of some ray.
+  double walls = Min(Min(pose.pos.x, def.size.x - pose.pos.x),
+                           Min(pose.pos.y, def.size.y - pose.pos.y));
+  bool anythingNear = !solids.empty() || walls - w.radius < w.sensors.maxRayLength;
+  for (int i = 0; i < kSensorCount; ++i) {
+    Vec2 p = pose.pos + Rotate(rot, w.sensors.pos[i]);
+    ir[i] = anythingNear ? IrValue(w, def, p, rot, i, solids) : 0;
+    light[i] = LightValue(w, def, p, Rotate(rot, w.sensors.axis[i]), solids);
+  }
+  (void)self;
+}
+
+SensorReadings Quantize(const double ir[kSensorCount], const double light[kSensorCount], const NoiseDef& noise,
+                        base::Rng* irRng, base::Rng* lightRng) {
+  SensorReadings out;
+  for (int i = 0; i < kSensorCount; ++i) {
+    double v = ir[i];
+    if (noise.ir > 0) {
+      if (v < kIrNoiseFloor) {
+        out.ir[i] = static_cast<std::int32_t>(base::UniformInt(*irRng, 7));
+        continue;
+      }
+      if (v < kIrMax) v *= base::UniformNoise(*irRng, 1 - noise.ir, 1 + noise.ir);
+    }
+    out.ir[i] = ClampReading(v, kIrMax);
+  }
+  for (int i = 0; i < kSensorCount; ++i) {
+    double v = light[i];
+    if (noise.light > 0) v *= base::UniformNoise(*lightRng, 1 - noise.light, 1 + noise.light);
+    out.light[i] = ClampReading(v, kIrMax);
+  }
+  return out;
+}
+
+}  // namespace kgp::sim

@@ -1,0 +1,193 @@
+// kgp run: evolve a controller from an experiment file and leave an analysable run folder.
+#include <cstdio>
+
+#include "core/exp/experiment.h"
+#include "core/exp/run.h"
+#include "core/expr/fitness.h"
+#include "native/cli/cli_common.h"
+#include "native/cli/commands.h"
+#include "native/cli/progress.h"
+
+namespace kgp::cli {
+namespace {
+
+const char kHelp[] =
+    "usage: kgp run EXP.json [--seed S] [--generations N] [--set key.path=value ...]\n"
+    "               [--out DIR] [--quiet]\n"
+    "       kgp run --resume DIR [--generations N] [--quiet]\n\n"
+    "Evolves a controller on-line while the robot drives (the experiment's world, task and\n"
+    "method) and writes a run folder:\n"
+    "  DIR/experiment.json   the resolved, self-contained experiment (re-runs anywhere)\n"
+    "  DIR/stats.csv         one row per generation: best/avg fitness, collisions, size, SC, EC,\n"
+    "                        entropy and the per-method columns\n"
+    "  DIR/stats.json        the same with each generation's best program\n"
+    "  DIR/best.json         the last generation's best program (controller/1; see kgp eval)\n"
+    "  DIR/snapshots/        population snapshots every evolution.snapshot_every generations\n"
+    "The same experiment and seed give the same files, byte for byte.\n\n"
+    "  --seed S            override the experiment's seed\n"
+    "  --generations N     override evolution.generations\n"
+    "  --set k.p=v         override any experiment value, e.g. --set evolution.population=50\n"
+    "  --out DIR           run folder (default runs/<experiment file name>-seed<S>)\n"
+    "  --resume DIR        continue an interrupted run from its last snapshot; ends with the\n"
+    "                      same files as an uninterrupted run\n"
+    "  --quiet             no progress display\n";
+
+struct Options {
+  std::string experiment, out, resume;
+  std::vector<std::string> settings;
+  bool quiet = false;
+};
+
+std::string Stem(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  return name.substr(0, name.rfind('.'));
+}
+
+std::string SnapshotName(int generation) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "gen-%06d.json", generation);
+  return buf;
+}
+
+bool WriteJson(const std::string& path, const base::Json& j) {
+  std::string error;
+  if (WriteFileAtomic(path, base::DumpJson(j), &error)) return true;
+  PrintError("run", error);
+  return false;
+}
+
+bool WriteOutputs(const exp::Run& run, const std::string& dir) {
+  std::string error;
+  if (!WriteFileAtomic(dir + "/stats.csv", run.StatsCsv(), &error)) {
+    PrintError("run", error);
+    return false;
+  }
+  return WriteJson(dir + "/stats.json", run.StatsJson()) && WriteJson(dir + "/best.json", run.BestController());
+}
+
+bool WriteSnapshot(const exp::Run& run, const std::string& dir) {
+  return WriteJson(dir + "/snapshots/" + SnapshotName(run.Generation()), run.Snapshot());
+}
+
+std::unique_ptr<exp::Run> LoadRun(const std::string& file, const std::vector<std::string>& settings) {
+  std::string text, error;
+  if (!ReadFile(file, &text, &error)) {
+    PrintError("run", error);
+    return nullptr;
+  }
+  exp::ExperimentDef def;
+  base::Diagnostics ds;
+  if (!exp::LoadExperiment(text, file, ReadFileForCore, settings, &def, &ds)) {
+    PrintDiagnostics(file, ds, text);
+    return nullptr;
+  }
+  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
+  if (!run) PrintDiagnostics(file, ds, text);
+  return run;
+}
+
+bool ResumeFromLastSnapshot(exp::Run* run, const std::string& dir) {
+  std::vector<std::string> names = ListDirectory(dir + "/snapshots");
+  if (names.empty()) {
+    run->Start();  // interrupted before the first snapshot: start over
+    return true;
+  }
+  std::string path = dir + "/snapshots/" + names.back(), text, error;
+  base::Json snapshot;
+  base::Diagnostics ds;
+  if (!ReadFile(path, &text, &error)) {
+    PrintError("run", error);
+    return false;
+  }
+  if (!base::ParseJson(text, &snapshot, &ds) || !run->Resume(snapshot, &ds)) {
+    PrintDiagnostics(path, ds, text);
+    return false;
+  }
+  return true;
+}
+
+std::string ProgressDetail(const gp::Stats& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "gen %d  best %.6g  avg %.6g  entropy %.2f  size %.1f", s.generation, s.bestFitness,
+                s.avgFitness, s.entropy, s.avgSize);
+  return buf;
+}
+
+void ReportNonFinite(const exp::Run& run, bool* reported) {
+  if (*reported || run.NonFinite().count == 0) return;
+  *reported = true;
+  const exp::ExperimentDef& e = run.Experiment();
+  base::Diagnostic d = run.NonFinite().first;
+  d.severity = base::Severity::kWarning;
+  d.message += " (counted as the worst fitness; reported once)";
+  PrintDiagnostics(e.task.fitnessFile.empty() ? "(task.source)" : e.task.fitnessFile, {d}, e.task.source);
+}
+
+int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
+  const int every = run->Experiment().snapshotEvery;
+  Progress progress(run->Experiment().generations, quiet);
+  bool reported = run->NonFinite().count > 0;
+  while (!run->Finished()) {
+    const gp::Stats& s = run->RunGeneration();
+    ReportNonFinite(*run, &reported);
+    progress.Update(run->Generation(), ProgressDetail(s));
+    if (every > 0 && run->Generation() % every == 0 && (!WriteSnapshot(*run, dir) || !WriteOutputs(*run, dir)))
+      return kExitFailure;
+  }
+  progress.Finish();
+  if (!WriteOutputs(*run, dir)) return kExitFailure;
+  if (!quiet && !run->History().empty())
+    std::printf("%s: %d generations, last best fitness %.6g -> %s/best.json\n", run->Experiment().name.c_str(),
+                run->Generation(), run->History().back().bestFitness, dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunRun(const Args& argv) {
+  ArgReader args("run", argv);
+  Options o;
+  std::string value;
+  long long seed = -1, generations = -1;
+  while (args.Next()) {
+    if (args.Flag("--help") || args.Flag("-h")) {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    }
+    if (args.Flag("--quiet")) o.quiet = true;
+    else if (args.Value("--set", &value)) o.settings.push_back(value);
+    else if (args.Value("--seed", &seed, 0, (1LL << 53)) || args.Value("--generations", &generations, 1, 10000000) ||
+             args.Value("--out", &o.out) || args.Value("--resume", &o.resume)) {
+    } else if (o.experiment.empty() && args.Positional(&o.experiment)) {
+    } else {
+      return args.Unknown();
+    }
+  }
+  if (args.Failed()) return kExitBadInput;
+  if (o.resume.empty() == o.experiment.empty()) return args.Error("expected EXP.json or --resume DIR (see --help)");
+  if (seed >= 0) o.settings.push_back("seed=" + std::to_string(seed));
+  if (generations > 0) o.settings.push_back("evolution.generations=" + std::to_string(generations));
+
+  const bool resuming = !o.resume.empty();
+  std::string dir = resuming ? o.resume : o.out;
+  std::string file = resuming ? o.resume + "/experiment.json" : o.experiment;
+  std::unique_ptr<exp::Run> run = LoadRun(file, o.settings);
+  if (!run) return kExitBadInput;
+  if (dir.empty()) dir = "runs/" + Stem(o.experiment) + "-seed" + std::to_string(run->Experiment().seed);
+  if (resuming) {
+    if (!ResumeFromLastSnapshot(run.get(), dir)) return kExitBadInput;
+  } else {
+    if (PathExists(dir + "/experiment.json"))
+      return args.Error("'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
+    std::string error;
+    if (!MakeDirectories(dir + "/snapshots", &error)) {
+      PrintError("run", error);
+      return kExitFailure;
+    }
+    run->Start();
+  }
+  if (!WriteJson(dir + "/experiment.json", exp::ResolvedExperimentJson(run->Experiment()))) return kExitFailure;
+  return Evolve(run.get(), dir, o.quiet);
+}
+
+}  // namespace kgp::cli

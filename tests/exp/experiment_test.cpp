@@ -1,0 +1,137 @@
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <string>
+
+#include "core/base/diagnostic.h"
+#include "core/exp/experiment.h"
+#include "core/sim/world_file.h"
+#include "tests/sim/sim_test_util.h"
+
+using namespace kgp;
+using namespace kgp::exp;
+
+namespace {
+
+bool ReadFromDisk(const std::string& path, std::string* text, std::string* error) {
+  std::string full = sim::testing::SourcePath(path);
+  *text = sim::testing::ReadText(full);
+  if (text->empty()) *error = "cannot open '" + path + "'";
+  return !text->empty();
+}
+
+// Reads files from a map instead of the disk.
+FileReader FromMap(std::map<std::string, std::string> files) {
+  return [files](const std::string& path, std::string* text, std::string* error) {
+    auto it = files.find(path);
+    if (it == files.end()) {
+      *error = "cannot open '" + path + "'";
+      return false;
+    }
+    *text = it->second;
+    return true;
+  };
+}
+
+const char kWorld[] = R"({"kgp": "world/1", "robots": [{"pos": [500, 500]}]})";
+const char kScript[] = "param alpha = 10;\nalpha * (abs(m1) + abs(m2))\n";
+
+std::string FirstError(const std::string& text, std::vector<std::string> settings = {}) {
+  ExperimentDef def;
+  base::Diagnostics ds;
+  FileReader read = FromMap({{"exp/w.json", kWorld}, {"exp/t.fit", kScript}});
+  if (LoadExperiment(text, "exp/e.json", read, settings, &def, &ds)) return "";
+  REQUIRE(!ds.empty());
+  return base::FormatDiagnostic("exp/e.json", ds[0]);
+}
+
+}  // namespace
+
+TEST_CASE("every asset experiment loads", "[exp]") {
+  for (const char* name : {"obstacle_tree", "obstacle_linear", "wall_tree", "wall_linear", "light_tree", "light_linear"}) {
+    INFO(name);
+    std::string file = std::string("assets/experiments/") + name + ".json";
+    ExperimentDef def;
+    base::Diagnostics ds;
+    REQUIRE(LoadExperiment(sim::testing::ReadText(sim::testing::SourcePath(file)), file, ReadFromDisk, {}, &def, &ds));
+    CHECK(ds.empty());
+    CHECK(!def.world.robots.empty());
+    CHECK(def.testWorlds.size() == 1);
+    CHECK(!def.task.source.empty());
+    CHECK(def.task.cases.size() == 3);
+  }
+}
+
+TEST_CASE("defaults fill everything but the world and the task", "[exp]") {
+  ExperimentDef def;
+  base::Diagnostics ds;
+  FileReader read = FromMap({{"exp/w.json", kWorld}, {"exp/t.fit", kScript}});
+  REQUIRE(LoadExperiment(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit"}})", "exp/e.json",
+                         read, {}, &def, &ds));
+  CHECK(def.method == "tree");
+  CHECK(def.evolution.population == 100);
+  CHECK(def.evolution.tournament == 4);
+  CHECK(def.evolution.stepsPerEval == 1);
+  CHECK(def.generations == 100);
+  CHECK(def.seed == 1);
+  CHECK(def.task.source == kScript);
+  CHECK(def.task.cases.size() == 3);
+}
+
+TEST_CASE("command-line overrides reach any value", "[exp]") {
+  ExperimentDef def;
+  base::Diagnostics ds;
+  FileReader read = FromMap({{"exp/w.json", kWorld}, {"exp/t.fit", kScript}});
+  REQUIRE(LoadExperiment(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit"}})", "exp/e.json",
+                         read, {"evolution.population=40", "task.params.alpha=3", "seed=7", "method.name=linear"}, &def,
+                         &ds));
+  CHECK(def.evolution.population == 40);
+  CHECK(def.task.params.at("alpha") == 3);
+  CHECK(def.seed == 7);
+  CHECK(def.method == "linear");
+  CHECK(FirstError(R"({"kgp": "experiment/1"})", {"evolution.population"}) ==
+        "exp/e.json: --set expects key.path=value, found 'evolution.population'");
+}
+
+TEST_CASE("the resolved experiment is self-contained and reloads to the same", "[exp]") {
+  ExperimentDef def;
+  base::Diagnostics ds;
+  FileReader read = FromMap({{"exp/w.json", kWorld}, {"exp/t.fit", kScript}});
+  REQUIRE(LoadExperiment(R"({"kgp": "experiment/1", "world": "w.json", "test_worlds": ["w.json"],
+                             "task": {"fitness": "t.fit", "params": {"alpha": 2}}})",
+                         "exp/e.json", read, {}, &def, &ds));
+  std::string resolved = base::DumpJson(ResolvedExperimentJson(def));
+  ExperimentDef again;
+  FileReader none = FromMap({});
+  REQUIRE(LoadExperiment(resolved, "elsewhere/experiment.json", none, {}, &again, &ds));
+  CHECK(base::DumpJson(ResolvedExperimentJson(again)) == resolved);
+  CHECK(again.task.source == kScript);
+  CHECK(again.task.params.at("alpha") == 2);
+}
+
+TEST_CASE("bad experiment files give located errors", "[exp]") {
+  CHECK(FirstError(R"({"kgp": "experiment/1", "task": {"fitness": "t.fit"}})") ==
+        "exp/e.json: /: missing required key 'world'");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "nope.json", "task": {"fitness": "t.fit"}})") ==
+        "exp/e.json: /world: cannot open 'exp/nope.json'");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": {"size": [1, 1], "robots": []}, "task": {"fitness": "t.fit"}})") ==
+        "exp/e.json: /world/size: expected [width, height] with both in [100, 100000] mm");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {}})") ==
+        "exp/e.json: /task: missing 'fitness' (a .fit file) or 'source' (the script)");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit"}, "evolution": {"population": 2}})") ==
+        "exp/e.json: /evolution/population: value 2 is out of range [4, 100000]");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit"}, "evolution": {"popsize": 2}})") ==
+        "exp/e.json: /evolution/popsize: unknown key 'popsize'");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "cases": [{"s": [1]}]}})") ==
+        "exp/e.json: /task/cases/0/s: expected 8 integers in 0..1023");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": {"kgp": "world/1"}, "task": {"fitness": "t.fit"}})") ==
+        "exp/e.json: /world: the world has no robot for evolution to drive");
+  // An error inside a referenced world file names that file.
+  ExperimentDef def;
+  base::Diagnostics ds;
+  FileReader read = FromMap({{"exp/w.json", R"({"kgp": "world/1", "robots": [{"pos": [1, 1]}]})"}, {"exp/t.fit", kScript}});
+  CHECK_FALSE(LoadExperiment(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit"}})",
+                             "exp/e.json", read, {}, &def, &ds));
+  CHECK(base::FormatDiagnostic("exp/e.json", ds[0]) ==
+        "exp/w.json: /robots/0/pos: the robot does not fit inside the arena there");
+}

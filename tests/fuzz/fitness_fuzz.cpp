@@ -1,0 +1,90 @@
+// libFuzzer target over the fitness language: compile any bytes, then evaluate, explain and
+// disassemble what compiles. Besides crashes, hangs and sanitizer reports it catches broken
+// invariants (each traps):
+//   - a failed compile always says why (an error diagnostic);
+//   - folding changes no result: the program compiled without folding agrees bit for bit;
+//   - the tracing VM (ExplainNonFinite) agrees with the fast one about finiteness;
+//   - evaluation is deterministic.
+// Built by the optional fitness_fuzz target (clang, -DKGP_BUILD_FUZZERS=ON); the normal build
+// replays the seed corpus through the same function (fitness_fuzz_replay, a ctest test).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "core/expr/compiler.h"
+#include "core/expr/fitness.h"
+
+namespace {
+
+using kgp::expr::FitnessInputs;
+using kgp::expr::Program;
+
+void Require(bool condition) {
+  if (!condition) __builtin_trap();
+}
+
+bool Same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+FitnessInputs Sample(int which) {
+  FitnessInputs in;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const double fill[] = {0, 1023, -1, 0.5, 7, 1e308, nan, inf};
+  double v = fill[which];
+  in.m1 = which == 3 ? -10 : v;
+  in.m2 = which == 3 ? 10 : -v;
+  for (int i = 0; i < 8; ++i) {
+    in.s[i] = which == 4 ? i : v;
+    in.l[i] = which == 4 ? 500 - 50 * i : v;
+  }
+  in.collided = which % 2;
+  in.speed = in.x = in.y = in.heading = v;
+  return in;
+}
+
+void Exercise(const Program& program, const Program& unfolded) {
+  kgp::expr::NonFiniteReport report;
+  for (int which = 0; which < 8; ++which) {
+    FitnessInputs in = Sample(which);
+    double value = program.Evaluate(in);
+    Require(Same(value, program.Evaluate(in)));
+    Require(Same(value, unfolded.Evaluate(in)));
+    Require(program.ExplainNonFinite(in).message.empty() == std::isfinite(value));
+    double fitness = kgp::expr::EvaluateFitness(program, in, &report);
+    Require(std::isfinite(fitness));
+  }
+  Require(!program.Disassemble().empty());
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::string_view source(reinterpret_cast<const char*>(data), size);
+  Program program, unfolded;
+  kgp::base::Diagnostics diags, unfoldedDiags;
+  bool ok = kgp::expr::Compile(source, {}, &program, &diags);
+  kgp::expr::CompileOptions noFolding;
+  noFolding.foldConstants = false;
+  bool unfoldedOk = kgp::expr::CompileSource(source, {}, noFolding, &unfolded, &unfoldedDiags);
+  Require(ok == unfoldedOk);
+  Require(ok != kgp::base::HasErrors(diags));
+  if (!ok) return 0;
+  Exercise(program, unfolded);
+  // Params changed at run time, and the same through compile-time overrides.
+  std::map<std::string, double> overrides;
+  for (const kgp::expr::ParamInfo& p : program.Params()) {
+    double value = p.defaultValue * -3 + 0.25;
+    Require(program.SetParam(p.name, value) == std::isfinite(value));
+    Require(unfolded.SetParam(p.name, value) == std::isfinite(value));
+    if (std::isfinite(value)) overrides[p.name] = value;
+  }
+  Exercise(program, unfolded);
+  Program overridden;
+  kgp::base::Diagnostics more;
+  Require(kgp::expr::Compile(source, overrides, &overridden, &more));
+  Exercise(overridden, unfolded);
+  return 0;
+}

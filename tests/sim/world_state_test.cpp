@@ -1,0 +1,64 @@
+#include <catch2/catch.hpp>
+
+#include "core/base/json.h"
+#include "core/sim/sim_run.h"
+#include "core/sim/world.h"
+#include "core/sim/world_file.h"
+#include "tests/sim/sim_test_util.h"
+
+using namespace kgp;
+using namespace kgp::sim;
+using namespace kgp::sim::testing;
+
+namespace {
+
+WorldDef Crowded() {
+  WorldDef def;
+  base::Diagnostics ds;
+  REQUIRE(ParseWorld(ReadText(SourcePath("assets/worlds/default.json")), &def, &ds));
+  def.robots = {{{500, 600}, 0}, {{560, 330}, 180}, {{150, 850}, -45}};  // the second pushes the box
+  return def;
+}
+
+void Run(World& world, int steps) {
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (std::size_t i = 0; i < world.RobotCount(); ++i) controllers.push_back(MakeBraitenberg());
+  RunSimulation(world, controllers, steps);
+}
+
+}  // namespace
+
+TEST_CASE("a restored world continues exactly like the original", "[sim][state]") {
+  World original(Crowded(), 5);
+  Run(original, 700);
+  original.ResetPhysics();
+  base::Json state = original.SaveState();
+  // Through text, as a snapshot file would carry it.
+  base::Json reread;
+  base::Diagnostics ds;
+  REQUIRE(base::ParseJson(state.dump(), &reread, &ds));
+  Run(original, 1500);
+
+  World restored(Crowded(), 999);  // a different seed: the noise streams come from the state
+  REQUIRE(restored.RestoreState(reread, "/world", &ds));
+  Run(restored, 1500);
+  CHECK(restored.StateHash() == original.StateHash());
+  CHECK(restored.StepCount() == 2200);
+}
+
+TEST_CASE("restoring a state that does not fit the world fails cleanly", "[sim][state]") {
+  World world(Crowded(), 1);
+  base::Json state = world.SaveState();
+  base::Json fewer = state;
+  fewer["robots"].erase(0);
+  base::Diagnostics ds;
+  CHECK_FALSE(world.RestoreState(fewer, "/world", &ds));
+  CHECK(ds.back().path == "/world/robots");
+  base::Json broken = state;
+  broken["robots"][1]["pose"] = "here";
+  CHECK_FALSE(world.RestoreState(broken, "/world", &ds));
+  CHECK(ds.back().path == "/world/robots/1");
+  CHECK_FALSE(world.RestoreState(base::Json::array(), "/world", &ds));
+  // The failed restores left the world as it was.
+  CHECK(world.SaveState() == state);
+}
