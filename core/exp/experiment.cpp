@@ -75,9 +75,13 @@ void ReadCases(ObjectReader& r, std::vector<gp::StandardCase>* cases) {
 }
 
 void ReadTask(const Json& j, const std::string& path, const std::string& folder, const FileReader& read,
-              TaskDef* task, Diagnostics* errors, base::UnknownKeys unknown) {
+              ExperimentDef* def, Diagnostics* errors, base::UnknownKeys unknown) {
+  TaskDef* task = &def->task;
   ObjectReader r(j, path, errors, unknown);
   if (!r.Ok()) return;
+  std::string motors = "commanded";
+  r.Choice("motors", &motors, {"commanded", "measured"});
+  def->evolution.measuredMotors = motors == "measured";
   bool hasFile = r.Has("fitness"), hasSource = r.Has("source");
   if (hasFile == hasSource) {
     r.Error("", hasFile ? "give either 'fitness' (a .fit file) or 'source' (the script), not both"
@@ -217,7 +221,7 @@ bool LoadExperiment(std::string_view text, const std::string& file, const FileRe
           def.testWorlds.push_back(w);
       }
     }
-    if (const Json* t = r.Get("task")) ReadTask(*t, "/task", folder, read, &def.task, errors, unknown);
+    if (const Json* t = r.Get("task")) ReadTask(*t, "/task", folder, read, &def, errors, unknown);
     else r.Error("", "missing required key 'task'");
     if (const Json* m = r.Get("method")) ReadMethod(*m, &def, errors);
     if (const Json* e = r.Get("evolution")) ReadEvolution(*e, "/evolution", &def, errors, unknown);
@@ -251,7 +255,11 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
           {"name", def.name},
           {"world", sim::WorldToJson(def.world)},
           {"test_worlds", testWorlds},
-          {"task", {{"source", def.task.source}, {"params", params}, {"cases", cases}}},
+          {"task",
+           {{"source", def.task.source},
+            {"params", params},
+            {"cases", cases},
+            {"motors", def.evolution.measuredMotors ? "measured" : "commanded"}}},
           {"method", method},
           {"evolution",
            {{"population", e.population},

@@ -148,7 +148,7 @@ std::string ClosestName(std::string_view name, const std::vector<std::string>& c
   // Long names are never typos of short ones, and bounding them keeps the search cheap.
   constexpr std::size_t kLongest = 64;
   if (name.size() < 2 || name.size() > kLongest) return {};  // any one letter is one edit from another
-  for (const std::string& c : candidates)  // a difference of case only beats any other
+  for (const std::string& c : candidates)                    // a difference of case only beats any other
     if (c != name && SameIgnoringCase(c, name)) return c;
   int limit = name.size() <= 3 ? 1 : 2;
   std::string best;

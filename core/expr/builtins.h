@@ -40,9 +40,9 @@ enum class FunctionShape {
 struct FunctionInfo {
   const char* name;
   FunctionShape shape;
-  OpCode unary;   ///< kUnary: the operation
-  OpCode binary;  ///< kMinMax: the pairwise operation
-  OpCode reduce;  ///< kMinMax, kReduce: the operation over an array
+  OpCode unary;       ///< kUnary: the operation
+  OpCode binary;      ///< kMinMax: the pairwise operation
+  OpCode reduce;      ///< kMinMax, kReduce: the operation over an array
   const char* takes;  ///< for messages, e.g. "one number"
   const char* usage;  ///< for messages, e.g. "abs(x)"
 };

@@ -87,12 +87,12 @@ class Compiler {
   bool fold_;
   Reporter* reporter_;
   detail::Chunk* chunk_;
-  std::vector<char> constant_;        // per node: its value is known at compile time
-  std::vector<double> value_;         // per node: that value
-  std::vector<char> live_;            // per let: it can affect the result
+  std::vector<char> constant_;              // per node: its value is known at compile time
+  std::vector<double> value_;               // per node: that value
+  std::vector<char> live_;                  // per let: it can affect the result
   std::vector<std::uint16_t> letRegister_;  // per live let: where its value is
   std::map<std::uint64_t, std::uint16_t> constantIndex_;
-  int temps_ = 0, maxTemps_ = 0;      // temporaries in use, and at most
+  int temps_ = 0, maxTemps_ = 0;  // temporaries in use, and at most
 };
 
 bool Compiler::Run(std::vector<double>* defaults) {
@@ -413,9 +413,9 @@ bool Compiler::Relocate() {
   chunk_->frameSize = base[3] + maxTemps_;
   KGP_ASSERT(chunk_->code.size() <= 0xffffu);  // at most 4 instructions per node
   if (chunk_->frameSize > kFrameCapacity) {
-    reporter_->Error(0, 0, "the script is too large to evaluate: it needs " + std::to_string(chunk_->frameSize) +
-                               " values (constants, lets and temporaries); the limit is " +
-                               std::to_string(kFrameCapacity));
+    reporter_->Error(0, 0,
+                     "the script is too large to evaluate: it needs " + std::to_string(chunk_->frameSize) +
+                         " values (constants, lets and temporaries); the limit is " + std::to_string(kFrameCapacity));
     return false;
   }
   auto map = [&](std::uint16_t& r) { r = static_cast<std::uint16_t>(base[static_cast<int>(ClassOf(r))] + IndexOf(r)); };

@@ -16,7 +16,8 @@ std::string Plural(std::size_t n, const char* one, const char* many) {
 std::string RegisterName(const detail::Chunk& chunk, const std::vector<ParamInfo>& params, int r) {
   if (r < kFirstParamRegister) return InputName(r);
   if (r < chunk.FirstConstantRegister()) return params[static_cast<std::size_t>(r - kFirstParamRegister)].name;
-  if (r < chunk.FirstLocalRegister()) return FormatNumber(chunk.constants[static_cast<std::size_t>(r - chunk.FirstConstantRegister())]);
+  if (r < chunk.FirstLocalRegister())
+    return FormatNumber(chunk.constants[static_cast<std::size_t>(r - chunk.FirstConstantRegister())]);
   if (r < chunk.FirstTempRegister()) return chunk.localNames[static_cast<std::size_t>(r - chunk.FirstLocalRegister())];
   return "t" + std::to_string(r - chunk.FirstTempRegister());
 }
@@ -29,8 +30,7 @@ std::string Operands(const detail::Chunk& chunk, const std::vector<ParamInfo>& p
     case OpShape::kIndex: return reg(ins.d) + ", " + ArrayName(ins.b) + "[" + reg(ins.a) + "]";
     case OpShape::kBinary: return reg(ins.d) + ", " + reg(ins.a) + ", " + reg(ins.b);
     case OpShape::kJump: return target;
-    case OpShape::kBranch:
-      return (ins.op == OpCode::kJumpIfFalse ? "" : reg(ins.d) + ", ") + reg(ins.a) + " " + target;
+    case OpShape::kBranch: return (ins.op == OpCode::kJumpIfFalse ? "" : reg(ins.d) + ", ") + reg(ins.a) + " " + target;
     case OpShape::kCompare: return reg(ins.a) + ", " + reg(ins.b) + " -> " + std::to_string(ins.d);
     case OpShape::kReturn: return reg(ins.a);
     default: return reg(ins.d) + ", " + reg(ins.a);
@@ -41,11 +41,11 @@ std::string Operands(const detail::Chunk& chunk, const std::vector<ParamInfo>& p
 
 std::string DisassembleChunk(const detail::Chunk& chunk, const std::vector<ParamInfo>& params) {
   auto temps = static_cast<std::size_t>(chunk.frameSize - chunk.FirstTempRegister());
-  std::string out = "; " + Plural(chunk.code.size(), "instruction", "instructions") + "; registers: " +
-                    std::to_string(kFirstParamRegister) + " inputs, " + Plural(params.size(), "param", "params") + ", " +
-                    Plural(chunk.constants.size(), "constant", "constants") + ", " +
-                    Plural(chunk.localNames.size(), "let", "lets") + ", " +
-                    Plural(temps, "temporary", "temporaries") + "\n";
+  std::string out =
+      "; " + Plural(chunk.code.size(), "instruction", "instructions") +
+      "; registers: " + std::to_string(kFirstParamRegister) + " inputs, " + Plural(params.size(), "param", "params") +
+      ", " + Plural(chunk.constants.size(), "constant", "constants") + ", " +
+      Plural(chunk.localNames.size(), "let", "lets") + ", " + Plural(temps, "temporary", "temporaries") + "\n";
   for (const ParamInfo& p : params)
     out += "; param " + p.name + " = " + FormatNumber(p.value) + " (default " + FormatNumber(p.defaultValue) + ")\n";
   for (std::size_t i = 0; i < chunk.code.size(); ++i) {

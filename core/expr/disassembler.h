@@ -1,9 +1,12 @@
 // Disassembler: a Chunk as text, for `kgp fitness disasm` and for debugging the compiler.
+// Registers show as what they hold: input and param names, constants' values, let names,
+// and t0, t1, ... for temporaries.
 //
-//   ; 12 instructions, 2 constants, 1 param, 1 local, stack depth 2
-//      0   2:9   input       0       ; m1
-//      1   2:6   abs
-//      2   2:14  push.input  1       ; m2
+//   ; 11 instructions; registers: 23 inputs, 2 params, 0 constants, 0 lets, 2 temporaries
+//   ; param alpha = 10 (default 10)
+//       0  10:10   abs         t0, m1
+//       1  10:20   abs         t1, m2
+//       2  10:18   add         t0, t0, t1
 #ifndef KGP_EXPR_DISASSEMBLER_H
 #define KGP_EXPR_DISASSEMBLER_H
 

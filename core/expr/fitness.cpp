@@ -49,16 +49,18 @@ std::vector<ParamInfo> ParamInfos(const Script& script, const std::vector<double
   return params;
 }
 
-void ApplyOverrides(const std::map<std::string, double>& overrides, Reporter* reporter, std::vector<ParamInfo>* params) {
+void ApplyOverrides(const std::map<std::string, double>& overrides, Reporter* reporter,
+                    std::vector<ParamInfo>* params) {
   std::vector<std::string> names;
   for (const ParamInfo& p : *params) names.push_back(p.name);
   for (const auto& [name, value] : overrides) {
     auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       std::string guess = ClosestName(name, names);
-      reporter->Error(0, 0, "unknown param '" + name + "' in the overrides" +
-                                (guess.empty() ? names.empty() ? " (the script declares no params)" : ""
-                                               : " (did you mean '" + guess + "'?)"));
+      std::string hint = !guess.empty()  ? " (did you mean '" + guess + "'?)"
+                         : names.empty() ? " (the script declares no params)"
+                                         : "";
+      reporter->Error(0, 0, "unknown param '" + name + "' in the overrides" + hint);
     } else if (!std::isfinite(value)) {
       reporter->Error(0, 0, "the override of param '" + name + "' is " + FormatNumber(value) + ", not a finite number");
     } else {
@@ -71,15 +73,17 @@ void ApplyOverrides(const std::map<std::string, double>& overrides, Reporter* re
 // diagnostics at one position keep the order they were found in.
 void SortByPosition(base::Diagnostics* ds) {
   auto key = [](const base::Diagnostic& d) { return std::make_pair(d.line > 0 ? d.line : INT_MAX, d.column); };
-  std::stable_sort(ds->begin(), ds->end(), [&](const base::Diagnostic& a, const base::Diagnostic& b) { return key(a) < key(b); });
+  auto before = [&](const base::Diagnostic& a, const base::Diagnostic& b) { return key(a) < key(b); };
+  std::stable_sort(ds->begin(), ds->end(), before);
 }
 
 bool CheckLength(std::string_view source, Reporter* reporter) {
   if (source.size() <= kMaxSourceBytes) return true;
   int line, column;
   base::LineColumnAt(source, kMaxSourceBytes, &line, &column);
-  reporter->Error(line, column, "the script is " + std::to_string(source.size()) + " bytes long; the limit is " +
-                                    std::to_string(kMaxSourceBytes) + " bytes (it is passed here)");
+  reporter->Error(line, column,
+                  "the script is " + std::to_string(source.size()) + " bytes long; the limit is " +
+                      std::to_string(kMaxSourceBytes) + " bytes (it is passed here)");
   return false;
 }
 
@@ -118,14 +122,15 @@ base::Diagnostic Program::ExplainNonFinite(const FitnessInputs& in) const {
   bool input = origin.input >= 0;
   const detail::Chunk::Position& at = input ? (origin.inputIsB ? from.b : from.a) : from.op;
   std::uint32_t array = ins.op == OpCode::kIndex ? ins.b : ins.a;
-  std::string why = input                          ? ops::DescribeInput(origin.input, origin.value)
-                    : ins.op == OpCode::kReturn ? "a value that is not finite"
-                                                 : ops::DescribeNonFinite(ins.op, array, origin.left, origin.right,
-                                                                          origin.value);
+  std::string why = input ? ops::DescribeInput(origin.input, origin.value)
+                    : ins.op == OpCode::kReturn
+                        ? "a value that is not finite"
+                        : ops::DescribeNonFinite(ins.op, array, origin.left, origin.right, origin.value);
   d.severity = base::Severity::kWarning;
   d.line = at.line;
   d.column = at.column;
-  d.message = "fitness is " + FormatNumber(result) + ": " + (origin.viaCondition ? "a condition was NaN, from " : "") + why;
+  d.message =
+      "fitness is " + FormatNumber(result) + ": " + (origin.viaCondition ? "a condition was NaN, from " : "") + why;
   return d;
 }
 
@@ -161,7 +166,9 @@ bool Compile(std::string_view source, const std::map<std::string, double>& overr
   return CompileSource(source, overrides, CompileOptions{}, out, diags);
 }
 
-bool Compile(std::string_view source, Program* out, base::Diagnostics* diags) { return Compile(source, {}, out, diags); }
+bool Compile(std::string_view source, Program* out, base::Diagnostics* diags) {
+  return Compile(source, {}, out, diags);
+}
 
 double EvaluateFitness(const Program& program, const FitnessInputs& in, NonFiniteReport* report) {
   double value = program.Evaluate(in);

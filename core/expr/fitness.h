@@ -39,13 +39,13 @@ inline constexpr double kWorstFitness = -std::numeric_limits<double>::max();
 /// field order is the input slot order (InputNames()): a new input goes at the end, with its
 /// name added in builtins.cpp (static_asserts there check the layout).
 struct FitnessInputs {
-  double m1 = 0, m2 = 0;   ///< left and right motor commands of the step (units of 8 mm/s)
-  double s[8] = {};        ///< IR proximity s0..s7 read after the step, 0..1023, higher = nearer
-  double l[8] = {};        ///< ambient light l0..l7 read after the step, ~50..500, lower = brighter
-  double collided = 0;     ///< 1 if the robot's body touched anything during the step, else 0
-  double speed = 0;        ///< forward speed over the step, mm/s (mean of the two wheels)
-  double x = 0, y = 0;     ///< position after the step, mm, world frame (origin bottom-left, y up)
-  double heading = 0;      ///< heading after the step, degrees counter-clockwise from +x, (-180, 180]
+  double m1 = 0, m2 = 0;  ///< left and right motor commands of the step (units of 8 mm/s)
+  double s[8] = {};       ///< IR proximity s0..s7 read after the step, 0..1023, higher = nearer
+  double l[8] = {};       ///< ambient light l0..l7 read after the step, ~50..500, lower = brighter
+  double collided = 0;    ///< 1 if the robot's body touched anything during the step, else 0
+  double speed = 0;       ///< forward speed over the step, mm/s (mean of the two wheels)
+  double x = 0, y = 0;    ///< position after the step, mm, world frame (origin bottom-left, y up)
+  double heading = 0;     ///< heading after the step, degrees counter-clockwise from +x, (-180, 180]
 };
 
 /// The input names in slot order: m1 m2 s0..s7 l0..l7 collided speed x y heading.
@@ -56,9 +56,9 @@ bool SetInput(FitnessInputs* in, std::string_view name, double value);
 /// A `param` declared by the script.
 struct ParamInfo {
   std::string name;
-  double defaultValue = 0;  ///< the value written in the script
-  double value = 0;         ///< the value evaluation uses (default, override or SetParam)
-  int line = 0, column = 0; ///< where the script declares it
+  double defaultValue = 0;   ///< the value written in the script
+  double value = 0;          ///< the value evaluation uses (default, override or SetParam)
+  int line = 0, column = 0;  ///< where the script declares it
 };
 
 namespace detail {
@@ -109,9 +109,9 @@ bool Compile(std::string_view source, Program* out, base::Diagnostics* diags);
 
 /// Non-finite results met by EvaluateFitness during a run.
 struct NonFiniteReport {
-  std::int64_t count = 0;    ///< evaluations whose result was NaN or infinite
-  base::Diagnostic first;    ///< where and why, for the first of them (ExplainNonFinite)
-  FitnessInputs firstInputs; ///< the inputs of the first of them
+  std::int64_t count = 0;     ///< evaluations whose result was NaN or infinite
+  base::Diagnostic first;     ///< where and why, for the first of them (ExplainNonFinite)
+  FitnessInputs firstInputs;  ///< the inputs of the first of them
 };
 
 /// program.Evaluate(in) when finite. Otherwise kWorstFitness, and `report` (may be null)

@@ -6,9 +6,7 @@
 namespace kgp::expr::ops {
 namespace {
 
-std::string Call(const char* function, double x) {
-  return ": " + std::string(function) + "(" + FormatNumber(x) + ")";
-}
+std::string Call(const char* function, double x) { return ": " + std::string(function) + "(" + FormatNumber(x) + ")"; }
 
 std::string Infix(double a, const char* op, double b) {
   return ": " + FormatNumber(a) + " " + op + " " + FormatNumber(b);

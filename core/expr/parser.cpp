@@ -15,10 +15,10 @@ enum class Precedence : std::uint8_t {
   kOr,
   kAnd,
   kNot,
-  kComparison,   // < <= > >= == != (do not chain)
-  kTerm,         // + -
-  kFactor,       // * / %
-  kUnary,        // -
+  kComparison,  // < <= > >= == != (do not chain)
+  kTerm,        // + -
+  kFactor,      // * / %
+  kUnary,       // -
 };
 
 Precedence Above(Precedence p) { return static_cast<Precedence>(static_cast<int>(p) + 1); }
@@ -144,44 +144,44 @@ class Parser {
   std::size_t pos_ = 0;
   int depth_ = 0;
   bool panic_ = false;
-  bool fatal_ = false;                // a limit was hit: stop reading
-  std::string_view defining_;         // the name whose value is being parsed
+  bool fatal_ = false;         // a limit was hit: stop reading
+  std::string_view defining_;  // the name whose value is being parsed
   std::map<std::string, Declared, std::less<>> bindings_;
   std::map<std::string_view, const Token*> declarations_;  // first let/param of each name
 };
 
 // ORDER TOKEN: one rule per token kind (counted in Parser::Run).
 const Parser::Rule Parser::kRules[] = {
-    {&Parser::Number, nullptr, Precedence::kNone},                 // kNumber
-    {&Parser::Name, nullptr, Precedence::kNone},                   // kName
-    {nullptr, &Parser::Binary, Precedence::kTerm},                 // kPlus
-    {&Parser::Negate, &Parser::Binary, Precedence::kTerm},         // kMinus
-    {nullptr, &Parser::Binary, Precedence::kFactor},               // kStar
-    {nullptr, &Parser::Binary, Precedence::kFactor},               // kSlash
-    {nullptr, &Parser::Binary, Precedence::kFactor},               // kPercent
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kLess
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kLessEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kGreater
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kGreaterEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kEqualEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},       // kNotEqual
-    {nullptr, &Parser::Assign, Precedence::kComparison},           // kAssign
-    {&Parser::Grouping, nullptr, Precedence::kNone},               // kLeftParen
-    {nullptr, nullptr, Precedence::kNone},                         // kRightParen
-    {nullptr, nullptr, Precedence::kNone},                         // kLeftBracket
-    {nullptr, nullptr, Precedence::kNone},                         // kRightBracket
-    {nullptr, nullptr, Precedence::kNone},                         // kComma
-    {nullptr, nullptr, Precedence::kNone},                         // kSemicolon
-    {nullptr, &Parser::Logical, Precedence::kAnd},                 // kAnd
-    {nullptr, &Parser::Logical, Precedence::kOr},                  // kOr
-    {&Parser::Not, nullptr, Precedence::kNone},                    // kNot
-    {&Parser::Conditional, nullptr, Precedence::kNone},            // kIf
-    {nullptr, nullptr, Precedence::kNone},                         // kThen
-    {nullptr, nullptr, Precedence::kNone},                         // kElse
-    {nullptr, nullptr, Precedence::kNone},                         // kLet
-    {nullptr, nullptr, Precedence::kNone},                         // kParam
-    {nullptr, nullptr, Precedence::kNone},                         // kError
-    {nullptr, nullptr, Precedence::kNone},                         // kEnd
+    {&Parser::Number, nullptr, Precedence::kNone},            // kNumber
+    {&Parser::Name, nullptr, Precedence::kNone},              // kName
+    {nullptr, &Parser::Binary, Precedence::kTerm},            // kPlus
+    {&Parser::Negate, &Parser::Binary, Precedence::kTerm},    // kMinus
+    {nullptr, &Parser::Binary, Precedence::kFactor},          // kStar
+    {nullptr, &Parser::Binary, Precedence::kFactor},          // kSlash
+    {nullptr, &Parser::Binary, Precedence::kFactor},          // kPercent
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kLess
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kLessEqual
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kGreater
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kGreaterEqual
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kEqualEqual
+    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kNotEqual
+    {nullptr, &Parser::Assign, Precedence::kComparison},      // kAssign
+    {&Parser::Grouping, nullptr, Precedence::kNone},          // kLeftParen
+    {nullptr, nullptr, Precedence::kNone},                    // kRightParen
+    {nullptr, nullptr, Precedence::kNone},                    // kLeftBracket
+    {nullptr, nullptr, Precedence::kNone},                    // kRightBracket
+    {nullptr, nullptr, Precedence::kNone},                    // kComma
+    {nullptr, nullptr, Precedence::kNone},                    // kSemicolon
+    {nullptr, &Parser::Logical, Precedence::kAnd},            // kAnd
+    {nullptr, &Parser::Logical, Precedence::kOr},             // kOr
+    {&Parser::Not, nullptr, Precedence::kNone},               // kNot
+    {&Parser::Conditional, nullptr, Precedence::kNone},       // kIf
+    {nullptr, nullptr, Precedence::kNone},                    // kThen
+    {nullptr, nullptr, Precedence::kNone},                    // kElse
+    {nullptr, nullptr, Precedence::kNone},                    // kLet
+    {nullptr, nullptr, Precedence::kNone},                    // kParam
+    {nullptr, nullptr, Precedence::kNone},                    // kError
+    {nullptr, nullptr, Precedence::kNone},                    // kEnd
 };
 
 // ---- Statements ---------------------------------------------------------------------------
@@ -222,7 +222,8 @@ void Parser::ReportTrailing() {
 void Parser::Declaration(bool isParam) {
   const char* keyword = isParam ? "param" : "let";
   if (!Check(TokenKind::kName)) {
-    std::string reserved = Current().kind >= TokenKind::kAnd && Current().kind <= TokenKind::kParam ? " (a reserved word)" : "";
+    std::string reserved =
+        Current().kind >= TokenKind::kAnd && Current().kind <= TokenKind::kParam ? " (a reserved word)" : "";
     return SyntaxError(Current(), std::string("expected a name after '") + keyword + "'" + Found() + reserved);
   }
   const Token& name = Advance();
@@ -250,10 +251,10 @@ void Parser::Declaration(bool isParam) {
 bool Parser::CheckNewName(const Token& name) {
   std::string_view text = Text(name);
   std::string quoted = "'" + std::string(text) + "'";
-  const char* builtin = FindInput(text) >= 0      ? " is a built-in input"
-                        : FindArray(text) >= 0    ? " is a built-in sensor array"
-                        : FindFunction(text)      ? " is a built-in function"
-                                                  : nullptr;
+  const char* builtin = FindInput(text) >= 0   ? " is a built-in input"
+                        : FindArray(text) >= 0 ? " is a built-in sensor array"
+                        : FindFunction(text)   ? " is a built-in function"
+                                               : nullptr;
   if (builtin) {
     SemanticError(name, quoted + builtin + "; choose another name");
     return false;
@@ -344,8 +345,7 @@ int Parser::Conditional() {
   if (!Expect(TokenKind::kThen, "expected 'then' after the condition of the 'if' at " + At(word.line, word.column)))
     return kNoNode;
   n.b = Expression();
-  if (!Expect(TokenKind::kElse, "expected 'else': the 'if' at " + At(word.line, word.column) +
-                                    " needs an else branch"))
+  if (!Expect(TokenKind::kElse, "expected 'else': the 'if' at " + At(word.line, word.column) + " needs an else branch"))
     return kNoNode;
   n.c = Expression();
   if (n.a == kNoNode || n.b == kNoNode || n.c == kNoNode) return kNoNode;
@@ -387,8 +387,8 @@ void Parser::ReportUnknown(const Token& name) {
   if (text == defining_) return SemanticError(name, quoted + " is used in its own definition");
   auto later = declarations_.find(text);
   if (later != declarations_.end() && later->second->offset > name.offset)
-    return SemanticError(name, quoted + " is used before its definition at " +
-                                   At(later->second->line, later->second->column));
+    return SemanticError(
+        name, quoted + " is used before its definition at " + At(later->second->line, later->second->column));
   std::string guess = ClosestName(text, VisibleNames());
   SemanticError(name, "unknown name " + quoted + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
 }
@@ -402,8 +402,8 @@ int Parser::Call(const Token& name) {
     } while (Match(TokenKind::kComma));
   }
   std::string quoted = "'" + std::string(Text(name)) + "'";
-  if (!Expect(TokenKind::kRightParen, "expected ',' or ')' in the arguments of " + quoted + " (opened at " +
-                                          At(open.line, open.column) + ")"))
+  if (!Expect(TokenKind::kRightParen,
+              "expected ',' or ')' in the arguments of " + quoted + " (opened at " + At(open.line, open.column) + ")"))
     return kNoNode;
   const FunctionInfo* f = FindFunction(Text(name));
   if (f) return BuildCall(*f, name, args);
@@ -443,7 +443,10 @@ int Parser::BuildCall(const FunctionInfo& f, const Token& name, const std::vecto
                                                   : oneArray || (allNumbers && args.size() >= 2);
   if (failed) return kNoNode;  // already reported
   if (!fits) {
-    std::string got = oneArray ? "an array" : args.empty() ? "no arguments" : args.size() == 1 ? "a number" : std::to_string(args.size()) + " arguments";
+    std::string got = oneArray           ? "an array"
+                      : args.empty()     ? "no arguments"
+                      : args.size() == 1 ? "a number"
+                                         : std::to_string(args.size()) + " arguments";
     SemanticError(name, "'" + std::string(f.name) + "' takes " + f.takes + " (got " + got + "): write " + f.usage);
     return kNoNode;
   }
@@ -454,7 +457,8 @@ int Parser::BuildCall(const FunctionInfo& f, const Token& name, const std::vecto
     return AddBinary(name, NodeKind::kBinary, OpCode::kMin, low, args[2].node);
   }
   int chain = args[0].node;  // min(a, b, c) = min(min(a, b), c)
-  for (std::size_t i = 1; i < args.size(); ++i) chain = AddBinary(name, NodeKind::kBinary, f.binary, chain, args[i].node);
+  for (std::size_t i = 1; i < args.size(); ++i)
+    chain = AddBinary(name, NodeKind::kBinary, f.binary, chain, args[i].node);
   return chain;
 }
 
@@ -464,8 +468,8 @@ int Parser::Index(const Token& name) {
   int first = FindArray(Text(name));
   if (first < 0) SemanticError(name, "'" + std::string(Text(name)) + "' is not an array: only s and l can be indexed");
   int index = Expression();
-  if (!Expect(TokenKind::kRightBracket, "expected ']' to close the '[' at " + At(open.line, open.column)) || first < 0 ||
-      index == kNoNode)
+  if (!Expect(TokenKind::kRightBracket, "expected ']' to close the '[' at " + At(open.line, open.column)) ||
+      first < 0 || index == kNoNode)
     return kNoNode;
   Node n;
   n.kind = NodeKind::kIndex;

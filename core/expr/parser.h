@@ -38,7 +38,7 @@ struct Node {
   int a = kNoNode, b = kNoNode, c = kNoNode;
   int slot = 0;
   double number = 0;
-  int line = 0, column = 0;     ///< where errors about this node point
+  int line = 0, column = 0;  ///< where errors about this node point
 };
 
 /// A `let` or `param`.
@@ -46,7 +46,7 @@ struct Binding {
   std::string name;
   int value = kNoNode;  ///< root of its value
   int line = 0, column = 0;
-  int uses = 0;         ///< references from later values and the result
+  int uses = 0;  ///< references from later values and the result
 };
 
 struct Script {

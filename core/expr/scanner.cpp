@@ -16,9 +16,8 @@ struct Keyword {
   TokenKind kind;
 };
 const Keyword kKeywords[] = {
-    {"and", TokenKind::kAnd},   {"or", TokenKind::kOr},     {"not", TokenKind::kNot},
-    {"if", TokenKind::kIf},     {"then", TokenKind::kThen}, {"else", TokenKind::kElse},
-    {"let", TokenKind::kLet},   {"param", TokenKind::kParam},
+    {"and", TokenKind::kAnd},   {"or", TokenKind::kOr},     {"not", TokenKind::kNot}, {"if", TokenKind::kIf},
+    {"then", TokenKind::kThen}, {"else", TokenKind::kElse}, {"let", TokenKind::kLet}, {"param", TokenKind::kParam},
 };
 
 class Scanner {

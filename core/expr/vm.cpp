@@ -1,7 +1,7 @@
 #include "core/expr/vm.h"
 
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -57,8 +57,8 @@ inline bool Fails(bool holds, double a, double b, bool* poisoned) {
 }
 
 // Follows non-finite values back to where they arose. Every register carries an origin: the
-// index of a Record, or -1 while its value is finite. An operation whose operands are finite
-// but whose result is not starts a new Record; otherwise the result inherits an operand's.
+// index of a record, or -1 while its value is finite. An operation whose operands are finite
+// but whose result is not starts a new record; otherwise the result inherits an operand's.
 class Tracer {
  public:
   Tracer() {
@@ -91,36 +91,29 @@ int Tracer::Operand(std::uint16_t reg, bool isB, const double* r) {
 void Tracer::Before(int pc, const Instruction& ins, const double* r) {
   pc_ = pc;
   leftOrigin_ = rightOrigin_ = -1;
-  switch (GetOpInfo(ins.op).shape) {
-    case OpShape::kBinary:
-      left_ = r[ins.a];
-      right_ = r[ins.b];
-      leftOrigin_ = Operand(ins.a, false, r);
-      rightOrigin_ = Operand(ins.b, true, r);
-      break;
-    case OpShape::kCompare:
-      left_ = r[ins.a];
-      right_ = r[ins.b];
-      leftOrigin_ = Operand(ins.a, false, r);
-      rightOrigin_ = Operand(ins.b, true, r);
-      if (ops::Unordered(left_, right_) && poisonOrigin_ < 0) poisonOrigin_ = left_ != left_ ? leftOrigin_ : rightOrigin_;
-      return;
-    case OpShape::kReduce:
-    case OpShape::kJump: break;
-    default:  // one operand, in a
-      right_ = r[ins.a];
-      rightOrigin_ = Operand(ins.a, false, r);
-      break;
-  }
   OpShape shape = GetOpInfo(ins.op).shape;
-  bool tests = shape == OpShape::kTest || shape == OpShape::kBranch;
-  if (tests && right_ != right_ && poisonOrigin_ < 0) poisonOrigin_ = rightOrigin_;
+  bool twoOperands = shape == OpShape::kBinary || shape == OpShape::kCompare;
+  if (twoOperands) {
+    left_ = r[ins.a];
+    right_ = r[ins.b];
+    leftOrigin_ = Operand(ins.a, false, r);
+    rightOrigin_ = Operand(ins.b, true, r);
+  } else if (shape != OpShape::kReduce && shape != OpShape::kJump) {  // one operand, in a
+    right_ = r[ins.a];
+    rightOrigin_ = Operand(ins.a, false, r);
+  }
+  // A NaN tested for truth poisons the run: remember where the first such NaN came from.
+  bool tests = shape == OpShape::kTest || shape == OpShape::kBranch || shape == OpShape::kCompare;
+  bool nan = twoOperands ? ops::Unordered(left_, right_) : right_ != right_;
+  if (tests && nan && poisonOrigin_ < 0) poisonOrigin_ = twoOperands && left_ != left_ ? leftOrigin_ : rightOrigin_;
 }
 
 void Tracer::After(const Instruction& ins, const double* r) {
   switch (GetOpInfo(ins.op).shape) {
     case OpShape::kMove: origin_[ins.d] = rightOrigin_; return;
-    case OpShape::kBranch: origin_[ins.d] = -1; return;  // d is now 0 or 1, or will be set by kBool
+    case OpShape::kBranch:  // and/or set d to 0 or 1 (or kBool will); kJumpIfFalse has no d
+      if (ins.op != OpCode::kJumpIfFalse) origin_[ins.d] = -1;
+      return;
     case OpShape::kJump:
     case OpShape::kCompare:
     case OpShape::kReturn: return;

@@ -16,13 +16,13 @@ double Run(const detail::Chunk& chunk, const double* params, const FitnessInputs
 
 /// Where the first non-finite value that reached a run's result came from.
 struct NonFiniteOrigin {
-  int instruction = -1;       ///< the instruction that produced it (or read it, for an input);
-                              ///< -1 if the result was finite
-  int input = -1;             ///< the input slot, when the value came in as a non-finite input
-  bool inputIsB = false;      ///< that input was the instruction's b operand (else its a)
-  double left = 0, right = 0; ///< the instruction's operands (right alone for unary operations)
-  double value = 0;           ///< the non-finite value
-  bool viaCondition = false;  ///< it reached the result by being tested for truth
+  int instruction = -1;        ///< the instruction that produced it (or read it, for an input);
+                               ///< -1 if the result was finite
+  int input = -1;              ///< the input slot, when the value came in as a non-finite input
+  bool inputIsB = false;       ///< that input was the instruction's b operand (else its a)
+  double left = 0, right = 0;  ///< the instruction's operands (right alone for unary operations)
+  double value = 0;            ///< the non-finite value
+  bool viaCondition = false;   ///< it reached the result by being tested for truth
 };
 
 /// Run, also tracking where non-finite values come from. Same result as Run, bit for bit;

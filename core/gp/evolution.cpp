@@ -25,10 +25,10 @@ ProgramInputs ProgramInputsFor(const sim::SensorReadings& r) {
   return in;
 }
 
-expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r) {
+expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r, bool measuredMotors) {
   expr::FitnessInputs in;
-  in.m1 = r.command.left;
-  in.m2 = r.command.right;
+  in.m1 = measuredMotors ? r.measuredMotors[0] : r.command.left;
+  in.m2 = measuredMotors ? r.measuredMotors[1] : r.command.right;
   for (int i = 0; i < sim::kSensorCount; ++i) {
     in.s[i] = r.sensors.ir[i];
     in.l[i] = r.sensors.light[i];
@@ -67,6 +67,7 @@ Evolution::Evolution(const EvolutionParams& params, Method* method, sim::World* 
 
 void Evolution::Initialize() {
   method_->Initialize(selection_, params_.population);
+  records_.assign(static_cast<std::size_t>(params_.population), Record{});
   generation_ = 0;
   rescueAnchor_ = world_->Robot(world_->RobotAt(0)).pose.pos;
   rescueSince_ = world_->StepCount();
@@ -116,7 +117,7 @@ double Evolution::Evaluate(int index, Stats* stats) {
     const sim::RobotState& r = world_->Robot(robot);
     if (r.collided) ++stats->collisions;
     std::int64_t before = nonFinite_.count;
-    sum += expr::EvaluateFitness(*fitness_, FitnessInputsFor(r), &nonFinite_);
+    sum += expr::EvaluateFitness(*fitness_, FitnessInputsFor(r, params_.measuredMotors), &nonFinite_);
     stats->nonFinite += nonFinite_.count - before;
     if (params_.rescue) MaybeRescue(stats);
   }
@@ -135,14 +136,12 @@ void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations
   }
   for (Contestant& c : contestants) {
     c.fitness = Evaluate(c.index, stats);
+    if (*evaluations == 0 || c.fitness > stats->bestFitness) stats->bestFitness = c.fitness;
     *fitnessSum += c.fitness;
     ++*evaluations;
-    if (!haveGenerationBest_ || c.fitness > generationBest_) {
-      haveGenerationBest_ = true;
-      generationBest_ = c.fitness;
-      stats->bestFitness = c.fitness;
-      stats->bestProgram = method_->ProgramText(c.index);
-    }
+    Record& record = records_[static_cast<std::size_t>(c.index)];
+    record.sum += c.fitness;
+    ++record.count;
   }
   // Best first; ties keep the draw order, so the ranking is the same on every platform.
   std::stable_sort(contestants.begin(), contestants.end(),
@@ -155,6 +154,28 @@ void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations
   context.loserFitness[1] = contestants[n - 2].fitness;
   method_->Breed(selection_, contestants[0].index, contestants[1].index, contestants[n - 1].index,
                  contestants[n - 2].index, context);
+  records_[static_cast<std::size_t>(contestants[n - 1].index)] = Record{};
+  records_[static_cast<std::size_t>(contestants[n - 2].index)] = Record{};
+}
+
+int Evolution::Champion() const {
+  int best = 0;
+  double bestMean = 0;
+  for (int minimum : {kChampionEvaluations, 1}) {
+    bool found = false;
+    for (std::size_t i = 0; i < records_.size(); ++i) {
+      const Record& r = records_[i];
+      if (r.count < minimum) continue;
+      double mean = r.sum / r.count;
+      if (!found || mean > bestMean) {
+        found = true;
+        best = static_cast<int>(i);
+        bestMean = mean;
+      }
+    }
+    if (found) break;
+  }
+  return best;
 }
 
 double Evolution::StandardizedFitness(int index) {
@@ -191,6 +212,7 @@ void Evolution::FinishGeneration(Stats* stats) {
   stats->avgSc /= n;
   stats->avgEc /= n;
   stats->method = method_->Stats();
+  stats->bestProgram = method_->ProgramText(Champion());
   // A clean physics state at every generation boundary: snapshots taken here resume exactly.
   world_->ResetPhysics();
 }
@@ -198,7 +220,6 @@ void Evolution::FinishGeneration(Stats* stats) {
 Stats Evolution::RunGeneration() {
   Stats stats;
   stats.generation = generation_;
-  haveGenerationBest_ = false;
   double fitnessSum = 0;
   int evaluations = 0;
   const int tournaments = params_.population / 2;
@@ -229,6 +250,30 @@ bool RngFrom(const base::Json* j, base::Rng* rng) {
 
 }  // namespace
 
+base::Json Evolution::RecordsJson() const {
+  base::Json sums = base::Json::array(), counts = base::Json::array();
+  for (const Record& r : records_) {
+    sums.push_back(r.sum);
+    counts.push_back(r.count);
+  }
+  return {{"sums", sums}, {"counts", counts}};
+}
+
+bool Evolution::RecordsFromJson(const base::Json* j) {
+  if (!j || !j->is_object() || j->find("sums") == j->end() || j->find("counts") == j->end()) return false;
+  const base::Json& sums = (*j)["sums"];
+  const base::Json& counts = (*j)["counts"];
+  if (!sums.is_array() || !counts.is_array() || sums.size() != records_.size() || counts.size() != records_.size())
+    return false;
+  std::vector<Record> records(records_.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (!sums[i].is_number() || !counts[i].is_number_integer() || counts[i].get<int>() < 0) return false;
+    records[i] = {sums[i].get<double>(), counts[i].get<int>()};
+  }
+  records_ = std::move(records);
+  return true;
+}
+
 base::Json Evolution::SaveState() const {
   base::Json others = base::Json::array();
   for (const sim::Controller* c : others_) others.push_back(c->SaveState());
@@ -238,6 +283,7 @@ base::Json Evolution::SaveState() const {
           {"rescue_anchor", {rescueAnchor_.x, rescueAnchor_.y}},
           {"rescue_since", rescueSince_},
           {"nonfinite", nonFinite_.count},
+          {"records", RecordsJson()},
           {"world", world_->SaveState()},
           {"method", method_->Save()},
           {"controllers", others}};
@@ -266,6 +312,7 @@ bool Evolution::RestoreState(const base::Json& state, base::Diagnostics* errors)
     return fail("/rescue_anchor", "expected [x, y]");
   if (!since || !since->is_number_integer()) return fail("/rescue_since", "expected an integer");
   if (!nonFinite || !nonFinite->is_number_integer()) return fail("/nonfinite", "expected an integer");
+  if (!RecordsFromJson(get("records"))) return fail("/records", "expected {sums, counts} for every individual");
   if (!others || !others->is_array() || others->size() != others_.size())
     return fail("/controllers", "expected " + std::to_string(others_.size()) + " controller states");
   const base::Json* world = get("world");

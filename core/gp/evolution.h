@@ -31,6 +31,9 @@ struct EvolutionParams {
   bool rescue = false;       ///< relocate a robot that makes no progress
   int rescueSteps = 300;     ///< ... for this many control steps
   double rescueDistanceMm = 30;  ///< "no progress": it stayed within this distance
+  /// What the fitness script's m1, m2 are: the commands (the paper) or, when true, the wheel
+  /// speeds the body's actual motion implies (a robot pressed against a wall earns nothing).
+  bool measuredMotors = false;
 };
 
 /// The fixed sensor vectors on which standardised fitness is measured (one per case).
@@ -38,8 +41,9 @@ struct StandardCase {
   ProgramInputs sensors;
 };
 
-/// What the fitness script sees after a step of a robot in state `r`.
-expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r);
+/// What the fitness script sees after a step of a robot in state `r` (m1, m2: the commands,
+/// or the measured wheel speeds when `measuredMotors`).
+expr::FitnessInputs FitnessInputsFor(const sim::RobotState& r, bool measuredMotors = false);
 /// What a program reads from a robot's sensors.
 ProgramInputs ProgramInputsFor(const sim::SensorReadings& r);
 
@@ -62,6 +66,11 @@ class Evolution {
 
   /// Standardised fitness of individual i: the fitness script's mean over the standard cases.
   double StandardizedFitness(int index);
+  /// The current champion: the individual with the best mean fitness over its own
+  /// evaluations, among those evaluated at least kChampionEvaluations times (or, failing
+  /// that, at least once). Single on-line evaluations are too noisy to crown a champion.
+  int Champion() const;
+  static constexpr int kChampionEvaluations = 3;
   /// Non-finite fitness values met so far, with the first one explained.
   const expr::NonFiniteReport& NonFinite() const { return nonFinite_; }
 
@@ -75,6 +84,8 @@ class Evolution {
   void StepOthers();
   void MaybeRescue(Stats* stats);
   void FinishGeneration(Stats* stats);
+  base::Json RecordsJson() const;
+  bool RecordsFromJson(const base::Json* j);
 
   EvolutionParams params_;
   Method* method_;
@@ -88,9 +99,12 @@ class Evolution {
   expr::NonFiniteReport nonFinite_;
   sim::Vec2 rescueAnchor_;
   std::int64_t rescueSince_ = 0;  // step count when the robot was last at rescueAnchor_
-  // The generation's best evaluation so far.
-  double generationBest_ = 0;
-  bool haveGenerationBest_ = false;
+  // Each individual's evaluations since it was born (reset when a child takes its slot).
+  struct Record {
+    double sum = 0;
+    int count = 0;
+  };
+  std::vector<Record> records_;
 };
 
 }  // namespace kgp::gp

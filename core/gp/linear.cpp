@@ -7,9 +7,9 @@
 namespace kgp::gp {
 namespace {
 
-// ORDER LINEAR_OP
+// ORDER BINARY
 constexpr std::string_view kLinearOpNames[] = {"+", "-", "*", "SHL", "SHR", "XOR", "OR", "AND"};
-static_assert(sizeof kLinearOpNames / sizeof kLinearOpNames[0] == kLinearOpCount, "ORDER LINEAR_OP");
+static_assert(sizeof kLinearOpNames / sizeof kLinearOpNames[0] == kLinearOpCount, "ORDER BINARY");
 
 constexpr std::string_view kDestNames[kLinearDestCount] = {"m1", "m2", "a", "b", "c", "d", "e", "f"};
 constexpr std::string_view kSourceNames[kLinearSourceCount] = {
@@ -62,25 +62,17 @@ Instruction DecodeInstruction(std::uint32_t word) {
 }
 
 ProgramOutputs RunLinear(const LinearProgram& program, const ProgramInputs& in, LinearState* state) {
-  std::int32_t r[kFileSize];
+  std::int32_t r[32] = {};  // the register file, padded so a masked operand index stays inside
   std::memcpy(r, in.s, sizeof in.s);
   std::memcpy(r + kInputsPerKind, in.l, sizeof in.l);
   for (int d = 0; d < kLinearDestCount; ++d) r[kDestSlot[d]] = state->reg[d];
   for (const Instruction& ins : program) {
     std::int32_t a = r[ins.source];
-    std::int32_t b = ins.immediate ? static_cast<std::int32_t>(ins.operand) : r[ins.operand];
-    std::int32_t v = 0;
-    switch (ins.op) {  // ORDER LINEAR_OP
-      case LinearOp::kAdd: v = WrapAdd(a, b); break;
-      case LinearOp::kSub: v = WrapSub(a, b); break;
-      case LinearOp::kMul: v = WrapMul(a, b); break;
-      case LinearOp::kShl: v = ShiftLeft(a, b); break;
-      case LinearOp::kShr: v = ShiftRight(a, b); break;
-      case LinearOp::kXor: v = a ^ b; break;
-      case LinearOp::kOr: v = a | b; break;
-      case LinearOp::kAnd: v = a & b; break;
-      case LinearOp::kCount: break;
-    }
+    // Branch-free operand: whether it is a constant is unpredictable from one instruction to the next.
+    std::uint32_t constMask = 0u - static_cast<std::uint32_t>(ins.immediate);
+    auto reg = static_cast<std::uint32_t>(r[ins.operand & 31u]);
+    auto b = static_cast<std::int32_t>((ins.operand & constMask) | (reg & ~constMask));
+    std::int32_t v = ApplyBinary(ins.op, a, b);
     r[kDestSlot[ins.dest]] = v;
   }
   for (int d = 0; d < kLinearDestCount; ++d) state->reg[d] = r[kDestSlot[d]];

@@ -28,11 +28,9 @@
 
 namespace kgp::gp {
 
-/// The operators. ORDER LINEAR_OP: this enum, kLinearOpNames in linear.cpp and the switch in
-/// RunLinear list them in the same order.
-enum class LinearOp : std::uint8_t { kAdd, kSub, kMul, kShl, kShr, kXor, kOr, kAnd, kCount };
-inline constexpr int kLinearOpCount = static_cast<int>(LinearOp::kCount);
-static_assert(kLinearOpCount == 8, "ORDER LINEAR_OP: update kLinearOpNames and RunLinear");
+/// The operators: exactly the shared BinaryOps (ORDER BINARY; names in linear.cpp).
+using LinearOp = BinaryOp;
+inline constexpr int kLinearOpCount = kBinaryOpCount;
 
 /// Destinations: m1, m2, a..f.
 inline constexpr int kLinearDestCount = 8;

@@ -124,7 +124,8 @@ bool LinearMethod::ReadRegisters(base::ObjectReader* reader, std::size_t count, 
     bool ok = row.is_array() && row.size() == kLinearDestCount;
     for (std::size_t d = 0; ok && d < kLinearDestCount; ++d) ok = Int32Of(row[d], &(*out)[i].reg[d]);
     if (!ok) {
-      reader->Error("registers", "element " + std::to_string(i) + ": expected [m1, m2, a, b, c, d, e, f] as 32-bit integers");
+      reader->Error("registers",
+                    "element " + std::to_string(i) + ": expected [m1, m2, a, b, c, d, e, f] as 32-bit integers");
       return false;
     }
   }
@@ -161,7 +162,8 @@ const LinearState& LinearMethod::State(int index) const {
   return states_[static_cast<std::size_t>(index)];
 }
 
-std::unique_ptr<Method> CreateLinearMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors) {
+std::unique_ptr<Method> CreateLinearMethod(const base::Json& params, const std::string& path,
+                                           base::Diagnostics* errors) {
   LinearParams p;
   if (!ReadLinearParams(params, path, &p, errors)) return nullptr;
   return std::make_unique<LinearMethod>(p);

@@ -63,7 +63,8 @@ class LinearMethod final : public Method {
 };
 
 /// A LinearMethod from JSON parameters (see ReadLinearParams); nullptr on error.
-std::unique_ptr<Method> CreateLinearMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors);
+std::unique_ptr<Method> CreateLinearMethod(const base::Json& params, const std::string& path,
+                                           base::Diagnostics* errors);
 
 }  // namespace kgp::gp
 

@@ -76,18 +76,22 @@ class LinearParser {
                             Hint(dest, Names(kLinearDestCount, DestName)));
     }
     Token eq = scanner_.Next();
-    if (eq.kind != TokenKind::kEquals) return Fail(eq, "expected '=' after " + Describe(dest) + ", found " + Describe(eq));
+    if (eq.kind != TokenKind::kEquals)
+      return Fail(eq, "expected '=' after " + Describe(dest) + ", found " + Describe(eq));
     int source = 0;
     if (!ParseRegister(scanner_.Next(), &source)) return false;
     Token op = scanner_.Next();
     LinearOp o = OperatorOf(op);
-    if (o == LinearOp::kCount) return Fail(op, "expected an operator (+ - * SHL SHR XOR OR AND), found " + Describe(op) + Hint(op, Names(kLinearOpCount, OpNameAt)));
+    if (o == LinearOp::kCount)
+      return Fail(op, "expected an operator (+ - * SHL SHR XOR OR AND), found " + Describe(op) +
+                          Hint(op, Names(kLinearOpCount, OpNameAt)));
     ins->dest = static_cast<std::uint8_t>(d);
     ins->op = o;
     ins->source = static_cast<std::uint8_t>(source);
     if (!ParseOperand(ins)) return false;
     Token end = scanner_.Next();
-    if (!IsLineEnd(end.kind)) return Fail(end, "expected the end of the line after the instruction, found " + Describe(end));
+    if (!IsLineEnd(end.kind))
+      return Fail(end, "expected the end of the line after the instruction, found " + Describe(end));
     return true;
   }
 
@@ -112,7 +116,8 @@ class LinearParser {
     Token number = scanner_.Next();
     std::int32_t v = 0;
     if (!NumberValue(number, kMaxLinearConstant, &v))
-      return Fail(number, "expected a constant in 0.." + std::to_string(kMaxLinearConstant) + ", found " + Describe(number));
+      return Fail(number,
+                  "expected a constant in 0.." + std::to_string(kMaxLinearConstant) + ", found " + Describe(number));
     ins->immediate = true;
     ins->operand = static_cast<std::uint16_t>(v);
     return true;

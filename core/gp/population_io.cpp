@@ -7,7 +7,8 @@ namespace {
 // line and column are inside the program text, not the JSON file).
 void Readdress(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors) {
   for (base::Diagnostic d : textErrors) {
-    if (d.line > 0) d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
+    if (d.line > 0)
+      d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
     d.line = d.column = 0;
     d.path = path;
     errors->push_back(std::move(d));
@@ -38,7 +39,9 @@ bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const P
   if (!reader->Require("population")) return false;
   const base::Json& population = *reader->Get("population");
   std::string path = reader->PathOf("population");
-  if (!population.is_array() || population.empty() || population.size() > static_cast<std::size_t>(kMaxSavedPopulation)) {
+  bool sized = population.is_array() && !population.empty() &&
+               population.size() <= static_cast<std::size_t>(kMaxSavedPopulation);
+  if (!sized) {
     reader->Error("population", "expected an array of 1 to " + std::to_string(kMaxSavedPopulation) +
                                     " program texts, found " + std::string(base::JsonTypeName(population)) +
                                     (population.is_array() ? " of " + std::to_string(population.size()) : ""));

@@ -13,10 +13,10 @@ struct OpInfo {
 
 // ORDER OP
 constexpr OpInfo kOpInfo[] = {
-    {Op::kConst, "const", 0}, {Op::kSensor, "s", 0},  {Op::kLight, "l", 0},     {Op::kArg, "ARG", 0},
-    {Op::kAdd, "Add", 2},     {Op::kSub, "Sub", 2},   {Op::kMul, "Mul", 2},     {Op::kDiv, "Div", 2},
-    {Op::kAnd, "AND", 2},     {Op::kOr, "OR", 2},     {Op::kXor, "XOR", 2},     {Op::kShl, "SHL", 2},
-    {Op::kShr, "SHR", 2},     {Op::kIflte, "IFLTE", 4}, {Op::kCall, "call", -1},
+    {Op::kConst, "const", 0}, {Op::kSensor, "s", 0}, {Op::kLight, "l", 0},     {Op::kArg, "ARG", 0},
+    {Op::kAdd, "Add", 2},     {Op::kSub, "Sub", 2},  {Op::kMul, "Mul", 2},     {Op::kShl, "SHL", 2},
+    {Op::kShr, "SHR", 2},     {Op::kXor, "XOR", 2},  {Op::kOr, "OR", 2},       {Op::kAnd, "AND", 2},
+    {Op::kDiv, "Div", 2},     {Op::kIflte, "IFLTE", 4}, {Op::kCall, "call", -1},
 };
 static_assert(sizeof kOpInfo / sizeof kOpInfo[0] == kOpCount, "ORDER OP: one kOpInfo row per opcode");
 

@@ -48,13 +48,30 @@ inline std::int32_t ShiftLeft(std::int32_t a, std::int32_t b) {
 inline std::int32_t ShiftRight(std::int32_t a, std::int32_t b) {
   unsigned n = static_cast<std::uint32_t>(b) & 31u;
   auto u = static_cast<std::uint32_t>(a);
-  // Written without relying on signed >> (implementation-defined before C++20).
-  std::uint32_t r = a < 0 ? ~(~u >> n) : u >> n;
-  return static_cast<std::int32_t>(r);
+  // ~(~u >> n) for negative a, u >> n otherwise, without a branch and without signed >>
+  // (implementation-defined before C++20).
+  std::uint32_t sign = 0u - (u >> 31);
+  return static_cast<std::int32_t>(((u ^ sign) >> n) ^ sign);
 }
 /// IFLTE(a, b, c, d) = a ≤ b ? c : d (signed comparison).
 inline std::int32_t IfLte(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) {
   return a <= b ? c : d;
+}
+
+/// The eight two-operand operators the tree and linear function sets share (the linear set is
+/// exactly these). ORDER BINARY: this enum, ApplyBinary, the tree Op enum from Op::kAdd and
+/// the linear name table list them in the same order.
+enum class BinaryOp : std::uint8_t { kAdd, kSub, kMul, kShl, kShr, kXor, kOr, kAnd, kCount };
+inline constexpr int kBinaryOpCount = static_cast<int>(BinaryOp::kCount);
+static_assert(kBinaryOpCount == 8, "ORDER BINARY: ApplyBinary picks one of eight results");
+
+/// a op b. Computes all eight and picks one, without a branch: in an interpreter running a
+/// varied population the operator is unpredictable, and a mispredicted dispatch costs more
+/// than the arithmetic.
+inline std::int32_t ApplyBinary(BinaryOp op, std::int32_t a, std::int32_t b) {
+  const std::int32_t results[kBinaryOpCount] = {WrapAdd(a, b),    WrapSub(a, b), WrapMul(a, b), ShiftLeft(a, b),
+                                                ShiftRight(a, b), a ^ b,         a | b,         a & b};
+  return results[static_cast<unsigned>(op) & 7u];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -69,16 +86,16 @@ enum class Op : std::uint8_t {
   kSensor,  ///< proximity sensor s<value>
   kLight,   ///< ambient light sensor l<value>
   kArg,     ///< argument ARG<value> of the function body being evaluated (ADF, module, ARL)
-  // Functions of the tree function set
+  // Functions of the tree function set: first the eight BinaryOps (ORDER BINARY), then the rest
   kAdd,
   kSub,
   kMul,
-  kDiv,
-  kAnd,
-  kOr,
-  kXor,
   kShl,
   kShr,
+  kXor,
+  kOr,
+  kAnd,
+  kDiv,
   kIflte,
   // A call of function <value> of the individual's or population's function table, with
   // Node::arity arguments.
@@ -87,6 +104,16 @@ enum class Op : std::uint8_t {
 };
 inline constexpr int kOpCount = static_cast<int>(Op::kCount);
 static_assert(kOpCount == 15, "ORDER OP: update kOpInfo and EvaluateNodes");
+
+/// The tree opcode of a BinaryOp.
+constexpr Op TreeOp(BinaryOp op) { return static_cast<Op>(static_cast<int>(Op::kAdd) + static_cast<int>(op)); }
+static_assert(TreeOp(BinaryOp::kAdd) == Op::kAdd && TreeOp(BinaryOp::kSub) == Op::kSub &&
+                  TreeOp(BinaryOp::kMul) == Op::kMul && TreeOp(BinaryOp::kShl) == Op::kShl &&
+                  TreeOp(BinaryOp::kShr) == Op::kShr && TreeOp(BinaryOp::kXor) == Op::kXor &&
+                  TreeOp(BinaryOp::kOr) == Op::kOr && TreeOp(BinaryOp::kAnd) == Op::kAnd,
+              "ORDER BINARY: the tree opcodes from kAdd follow BinaryOp");
+/// The BinaryOp of a tree opcode in Op::kAdd..Op::kAnd.
+constexpr BinaryOp BinaryOf(Op op) { return static_cast<BinaryOp>(static_cast<int>(op) - static_cast<int>(Op::kAdd)); }
 
 /// The first and last opcodes of the tree function set (Add..IFLTE, contiguous).
 inline constexpr Op kFirstFunction = Op::kAdd;

@@ -7,7 +7,8 @@
 namespace kgp::gp {
 namespace {
 
-using Factory = std::unique_ptr<Method> (*)(const base::Json& params, const std::string& path, base::Diagnostics* errors);
+using Factory = std::unique_ptr<Method> (*)(const base::Json& params, const std::string& path,
+                                            base::Diagnostics* errors);
 
 struct Entry {
   const char* name;

@@ -15,7 +15,9 @@
 
 namespace kgp::gp {
 
-enum class TokenKind { kLeftParen, kRightParen, kEquals, kPlus, kMinus, kStar, kSymbol, kNumber, kNewline, kEnd, kError };
+enum class TokenKind {
+  kLeftParen, kRightParen, kEquals, kPlus, kMinus, kStar, kSymbol, kNumber, kNewline, kEnd, kError
+};
 
 struct Token {
   TokenKind kind = TokenKind::kEnd;

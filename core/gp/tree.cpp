@@ -38,9 +38,9 @@ std::int32_t EvaluateNodes(const Node* node, const Node* end, const ProgramInput
   std::int32_t* sp = below;  // one past the last value below the top
   std::int32_t top = 0;      // pushed into below[0] by the first terminal and never read back
   for (; node != end; ++node) {
+    // The common nodes are evaluated without a branch on their kind (see ApplyBinary); the
+    // switch handles the rest.
     if (node->op <= Op::kLight) {
-      // Branch-free: which kind of terminal comes next is unpredictable across a population,
-      // and a mispredicted dispatch costs more than both loads.
       // Computed with masks: kConst 0 → the value, kSensor 1 → inputs[v], kLight 2 → inputs[8 + v].
       *sp++ = top;
       auto kind = static_cast<std::uint32_t>(node->op);
@@ -50,18 +50,17 @@ std::int32_t EvaluateNodes(const Node* node, const Node* end, const ProgramInput
       top = static_cast<std::int32_t>((value & constMask) | (input & ~constMask));
       continue;
     }
+    if (node->op >= Op::kAdd && node->op <= Op::kAnd) {
+      std::int32_t a = *--sp;
+      top = ApplyBinary(BinaryOf(node->op), a, top);
+      continue;
+    }
     switch (node->op) {  // ORDER OP
       case Op::kConst: case Op::kSensor: case Op::kLight: break;  // above
+      case Op::kAdd: case Op::kSub: case Op::kMul: case Op::kShl: case Op::kShr:
+      case Op::kXor: case Op::kOr: case Op::kAnd: break;  // above
       case Op::kArg: *sp++ = top; top = args[node->value]; break;
-      case Op::kAdd: top = WrapAdd(*--sp, top); break;
-      case Op::kSub: top = WrapSub(*--sp, top); break;
-      case Op::kMul: top = WrapMul(*--sp, top); break;
       case Op::kDiv: top = ProtectedDiv(*--sp, top); break;
-      case Op::kAnd: top = *--sp & top; break;
-      case Op::kOr: top = *--sp | top; break;
-      case Op::kXor: top = *--sp ^ top; break;
-      case Op::kShl: top = ShiftLeft(*--sp, top); break;
-      case Op::kShr: top = ShiftRight(*--sp, top); break;
       case Op::kIflte: sp -= 3; top = IfLte(sp[0], sp[1], sp[2], top); break;
       case Op::kCall: {
         *sp++ = top;  // the arguments are now below[sp − arity, sp)
@@ -85,11 +84,13 @@ std::string CheckNode(const Node& n, const TreeSymbols& symbols) {
       return "call of function " + std::to_string(n.value) + ", which does not exist";
     const FunctionSignature& f = symbols.functions[static_cast<std::size_t>(n.value)];
     if (n.arity != f.arity)
-      return "call of " + f.name + " with " + std::to_string(n.arity) + " arguments; it takes " + std::to_string(f.arity);
+      return "call of " + f.name + " with " + std::to_string(n.arity) + " arguments; it takes " +
+             std::to_string(f.arity);
     return "";
   }
   if (n.arity != OpArity(n.op)) return name + " with arity " + std::to_string(n.arity);
-  if (n.op == Op::kArg && symbols.argCount == 0) return "argument ARG" + std::to_string(n.value) + " outside a function body";
+  if (n.op == Op::kArg && symbols.argCount == 0)
+    return "argument ARG" + std::to_string(n.value) + " outside a function body";
   int hi = 0;
   switch (n.op) {
     case Op::kConst: hi = kMaxTreeConstant; break;
@@ -97,7 +98,8 @@ std::string CheckNode(const Node& n, const TreeSymbols& symbols) {
     case Op::kArg: hi = symbols.argCount - 1; break;
     default: hi = 0; break;
   }
-  if (n.value < 0 || n.value > hi) return name + " with value " + std::to_string(n.value) + " (allowed 0.." + std::to_string(hi) + ")";
+  if (n.value < 0 || n.value > hi)
+    return name + " with value " + std::to_string(n.value) + " (allowed 0.." + std::to_string(hi) + ")";
   return "";
 }
 
@@ -134,6 +136,7 @@ Node Terminal(Op op, std::int32_t value) {
 }
 
 void AppendFunction(Tree* tree, Op op, int arity, std::int32_t value) {
+  KGP_ASSERT(arity >= 0 && arity <= 255 && arity <= static_cast<int>(tree->size()));
   int end = static_cast<int>(tree->size());
   int start = end;
   for (int c = 0; c < arity; ++c) start = SubtreeStart(*tree, start - 1);

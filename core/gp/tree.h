@@ -60,11 +60,12 @@ struct TreeLimits {
   int maxSize = 256;   ///< nodes, 1..kMaxTreeNodes
 };
 
-/// What a call may name and how many arguments a body has (for validation and text).
+/// A function a call may name.
 struct FunctionSignature {
   std::string name;  ///< as printed, e.g. "ADF0"
   int arity = 0;
 };
+/// The names a tree's calls and arguments may use (empty for the plain tree method).
 struct TreeSymbols {
   std::vector<FunctionSignature> functions;  ///< indexed by a call node's value
   int argCount = 0;                          ///< ARG0..ARG<argCount−1> allowed

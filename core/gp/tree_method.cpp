@@ -44,7 +44,8 @@ bool ReadTreeParams(const base::Json& json, const std::string& path, TreeParams*
     r.Number("subtree_mutation_probability", &p.subtreeMutationProbability, 0, 1);
     r.Int("mutation_depth", &p.mutationDepth, 0, kMaxTreeDepth);
     if (p.initDepth > p.maxDepth)
-      r.Error("init_depth", "init_depth " + std::to_string(p.initDepth) + " exceeds max_depth " + std::to_string(p.maxDepth));
+      r.Error("init_depth",
+              "init_depth " + std::to_string(p.initDepth) + " exceeds max_depth " + std::to_string(p.maxDepth));
     if (p.mutationDepth > p.maxDepth)
       r.Error("mutation_depth", "mutation_depth " + std::to_string(p.mutationDepth) + " exceeds max_depth " +
                                     std::to_string(p.maxDepth));
@@ -77,7 +78,8 @@ void TreeMethod::Initialize(base::Rng& rng, int size) {
   KGP_ASSERT(size >= 0);
   population_.clear();
   population_.reserve(static_cast<std::size_t>(size));
-  for (int i = 0; i < size; ++i) population_.push_back(RandomProgram(rng, params_.init, params_.initDepth, params_.Limits()));
+  for (int i = 0; i < size; ++i)
+    population_.push_back(RandomProgram(rng, params_.init, params_.initDepth, params_.Limits()));
 }
 
 ProgramOutputs TreeMethod::Run(int index, const ProgramInputs& in) { return EvaluateProgram(Individual(index), in); }
@@ -86,7 +88,8 @@ void TreeMethod::Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int
   TreeProgram a = Individual(winnerA);
   TreeProgram b = Individual(winnerB);
   TreeLimits limits = params_.Limits();
-  if (base::Bernoulli(rng, params_.crossoverProbability)) CrossoverPrograms(rng, &a, &b, limits, params_.crossoverPoints);
+  if (base::Bernoulli(rng, params_.crossoverProbability))
+    CrossoverPrograms(rng, &a, &b, limits, params_.crossoverPoints);
   if (params_.subtreeMutationProbability > 0) {
     for (TreeProgram* child : {&a, &b})
       if (base::Bernoulli(rng, params_.subtreeMutationProbability))

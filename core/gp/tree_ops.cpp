@@ -12,8 +12,9 @@ constexpr std::uint32_t kTerminalSymbols = 2 * kInputsPerKind + 1;
 constexpr double kKozaFunctionPointProbability = 0.9;
 
 Node TerminalFromSymbol(base::Rng& rng, std::uint32_t symbol) {
-  if (symbol < static_cast<std::uint32_t>(kInputsPerKind)) return Terminal(Op::kSensor, static_cast<std::int32_t>(symbol));
-  if (symbol < 2u * kInputsPerKind) return Terminal(Op::kLight, static_cast<std::int32_t>(symbol) - kInputsPerKind);
+  auto index = static_cast<std::int32_t>(symbol);
+  if (index < kInputsPerKind) return Terminal(Op::kSensor, index);
+  if (index < 2 * kInputsPerKind) return Terminal(Op::kLight, index - kInputsPerKind);
   auto value = static_cast<std::int32_t>(base::UniformInt(rng, kMaxTreeConstant + 1));
   return Terminal(Op::kConst, value);
 }
@@ -60,6 +61,8 @@ bool ReplacementFits(const Tree& host, int index, int size, int depth, const Tre
 // Build with retries: kOperatorAttempts draws per depth, then one level shallower.
 Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSize) {
   KGP_ASSERT(maxSize >= 1 && depth >= 0);
+  // A full tree of depth d has at least 2^(d+1) − 1 nodes: skip the depths that cannot fit.
+  while (full && depth > 0 && (depth > 30 || (1 << (depth + 1)) - 1 > maxSize)) --depth;
   Tree tree;
   for (;; --depth) {
     for (int attempt = 0; attempt < kOperatorAttempts; ++attempt) {

@@ -57,8 +57,9 @@ bool CrossoverPrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const Tre
                        PointSelection selection);
 
 /// Subtree mutation: the subtree at a random point of *tree is replaced by a grown random
-/// subtree of depth ≤ `depth` (its root may be a terminal), drawn within what the limits leave at that point (so the result
-/// always fits: near the depth limit the new subtree is shallower, at worst a terminal).
+/// subtree of depth ≤ `depth` (its root may be a terminal), drawn within what the limits leave
+/// at that point, so the result always fits: near the limits the new subtree is smaller, at
+/// worst a terminal.
 void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection);
 /// MutateSubtree on result tree k ∈ {m1, m2} drawn uniformly.
 void MutateProgram(base::Rng& rng, TreeProgram* program, int depth, const TreeLimits& limits,

@@ -22,7 +22,8 @@ void FormatAt(const Tree& tree, int index, const TreeSymbols& symbols, std::stri
     return;
   }
   *out += '(';
-  *out += n.op == Op::kCall ? std::string_view(symbols.functions[static_cast<std::size_t>(n.value)].name) : OpName(n.op);
+  if (n.op == Op::kCall) *out += symbols.functions[static_cast<std::size_t>(n.value)].name;
+  else *out += OpName(n.op);
   std::vector<int> children(n.arity);
   int child = index - 1;
   for (int c = n.arity - 1; c >= 0; --c) {
@@ -70,7 +71,8 @@ class TreeParser {
   // expr := terminal | "(" function expr* ")"
   bool Expr(int level, Tree* out) {
     Token t = scanner_.Next();
-    if (level > kMaxTreeDepth) return Fail(t, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
+    if (level > kMaxTreeDepth)
+      return Fail(t, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
     if (static_cast<int>(out->size()) >= kMaxTreeNodes)
       return Fail(t, "the tree has more than " + std::to_string(kMaxTreeNodes) + " nodes");
     if (t.kind == TokenKind::kLeftParen) return Call(t, level, out);
@@ -92,15 +94,18 @@ class TreeParser {
     if (IndexedName(t.text, "s", kInputsPerKind, &i)) out->push_back(Terminal(Op::kSensor, i));
     else if (IndexedName(t.text, "l", kInputsPerKind, &i)) out->push_back(Terminal(Op::kLight, i));
     else if (IndexedName(t.text, "ARG", symbols_.argCount, &i)) out->push_back(Terminal(Op::kArg, i));
-    else if (FunctionIndex(t.text) >= 0) return Fail(t, "'" + std::string(t.text) + "' is a function: write (" + std::string(t.text) + " ...)");
-    else return Fail(t, "unknown terminal " + Describe(t) + Suggestion(t.text, TerminalNames()));
+    else if (FunctionIndex(t.text) >= 0)
+      return Fail(t, Describe(t) + " is a function: write (" + std::string(t.text) + " ...)");
+    else
+      return Fail(t, "unknown terminal " + Describe(t) + Suggestion(t.text, TerminalNames()));
     return true;
   }
 
   // "(" function expr* ")", the "(" already read.
   bool Call(const Token& open, int level, Tree* out) {
     Token head = scanner_.Next();
-    if (head.kind != TokenKind::kSymbol) return Fail(head, "expected a function name after '(', found " + Describe(head));
+    if (head.kind != TokenKind::kSymbol)
+      return Fail(head, "expected a function name after '(', found " + Describe(head));
     int f = FunctionIndex(head.text);
     if (f < 0) return Fail(head, "unknown function " + Describe(head) + Suggestion(head.text, FunctionNames()));
     int arity = 0;
@@ -112,7 +117,8 @@ class TreeParser {
     if (close.kind != TokenKind::kRightParen)
       return Fail(close, "expected ')' to close the '(' at line " + std::to_string(open.line) + ", column " +
                              std::to_string(open.column) + ", found " + Describe(close));
-    int expected = f < kFunctionSetSize ? OpArity(FunctionOp(f)) : symbols_.functions[static_cast<std::size_t>(f - kFunctionSetSize)].arity;
+    int expected = f < kFunctionSetSize ? OpArity(FunctionOp(f))
+                                        : symbols_.functions[static_cast<std::size_t>(f - kFunctionSetSize)].arity;
     if (arity != expected)
       return Fail(head, "'" + std::string(head.text) + "' takes " + std::to_string(expected) + " argument" +
                             (expected == 1 ? "" : "s") + ", found " + std::to_string(arity));
@@ -154,13 +160,15 @@ class TreeParser {
 };
 
 // "(" ("m1" | "m2") expr ")"; *which receives 0 or 1.
-bool ParseResultForm(TextScanner* scanner, const TreeSymbols& symbols, int* which, Tree* tree, base::Diagnostics* errors) {
+bool ParseResultForm(TextScanner* scanner, const TreeSymbols& symbols, int* which, Tree* tree,
+                     base::Diagnostics* errors) {
   Token open = scanner->Next();
   auto fail = [&](const Token& at, std::string message) {
     errors->push_back(ErrorAt(at, std::move(message)));
     return false;
   };
-  if (open.kind != TokenKind::kLeftParen) return fail(open, "expected '(m1 ...)' or '(m2 ...)', found " + Describe(open));
+  if (open.kind != TokenKind::kLeftParen)
+    return fail(open, "expected '(m1 ...)' or '(m2 ...)', found " + Describe(open));
   Token head = scanner->Next();
   if (head.kind != TokenKind::kSymbol || (head.text != "m1" && head.text != "m2"))
     return fail(head, "expected m1 or m2 after '(', found " + Describe(head));
@@ -209,7 +217,8 @@ bool ParseTreeProgram(std::string_view text, const TreeLimits& limits, TreeProgr
     if (!ParseResultForm(&scanner, symbols, &k, &tree, errors)) return false;
     std::string problem = ValidateTree(tree, limits, symbols);
     if (have[k]) {
-      problem = "a second " + std::string(kResultNames[k]) + " tree (the first is at line " + std::to_string(seen[k].line) + ")";
+      problem = "a second " + std::string(kResultNames[k]) + " tree (the first is at line " +
+                std::to_string(seen[k].line) + ")";
     } else if (!problem.empty()) {
       problem = "the " + std::string(kResultNames[k]) + " tree has " + problem;
     }

@@ -316,9 +316,9 @@ void World::Step() {
   const int substeps = def_.substeps < 1 ? 1 : def_.substeps;
   const double h = StepSeconds() / substeps;
   ApplyMotorNoise();
-  std::vector<Vec2> before;
+  std::vector<Pose> before;
   before.reserve(robotOrder_.size());
-  for (RobotId id : robotOrder_) before.push_back(w.robots[id.index].state.pose.pos);
+  for (RobotId id : robotOrder_) before.push_back(w.robots[id.index].state.pose);
   std::vector<char> touched(w.robots.size(), 0);
   if (PlanPhysics()) {
     // Box2D finds contacts only once bodies overlap, so near contacts it takes sub-steps short
@@ -334,10 +334,23 @@ void World::Step() {
   }
   for (std::size_t i = 0; i < robotOrder_.size(); ++i) {
     RobotState& r = w.robots[robotOrder_[i].index].state;
-    r.distance += Length(r.pose.pos - before[i]);
+    r.distance += Length(r.pose.pos - before[i].pos);
+    MeasureMotion(before[i], &r);
   }
   FinishStep(touched);
   ++counters_.steps;
+}
+
+// The wheel speeds (in motor units) that explain the body's actual motion over the step.
+void World::MeasureMotion(const Pose& before, RobotState* r) const {
+  const double dt = StepSeconds();
+  const double turn = base::WrapAngle(r->pose.heading - before.heading);
+  Rot mid = MakeRot(before.heading + 0.5 * turn);
+  Vec2 d = r->pose.pos - before.pos;
+  double forward = (d.x * mid.c + d.y * mid.s) / dt;
+  double spin = turn / dt * def_.khepera.wheelBase * 0.5;
+  r->measuredMotors[0] = (forward - spin) / def_.khepera.speedPerUnit;
+  r->measuredMotors[1] = (forward + spin) / def_.khepera.speedPerUnit;
 }
 
 void World::RefreshAfterEdit() {

@@ -45,6 +45,9 @@ struct RobotState {
   Pose pose;                    ///< mm; heading in radians, wrapped to (-pi, pi]
   MotorCommand command;         ///< the command in force (clamped), units
   double wheelSpeed[2] = {};    ///< left, right wheel speeds of the last step after noise, mm/s
+  /// Left and right wheel speeds implied by how the body actually moved in the last step, in
+  /// motor units: the commands when moving freely, near 0 when pressed against a wall.
+  double measuredMotors[2] = {};
   SensorReadings sensors;       ///< read after the last step
   double distance = 0;          ///< mm travelled in total (sum of per-step displacements)
   std::int64_t collisions = 0;  ///< steps in which the body touched anything
@@ -140,6 +143,7 @@ class World {
   void MovePhysics(double h, int substeps, std::vector<char>* touched);
   void FinishStep(const std::vector<char>& touched);
   void Observe(std::size_t slot, bool touched);
+  void MeasureMotion(const Pose& before, RobotState* r) const;
 
   WorldDef def_;
   std::uint64_t seed_;

@@ -13,11 +13,13 @@ namespace kgp::cli {
 namespace {
 
 const char kHelp[] =
-    "usage: kgp bench [sim|fitness|all] [--repeats N]\n\n"
+    "usage: kgp bench [sim|fitness|gp|all] [--repeats N]\n\n"
     "  sim       robot-steps per second of the simulator (Braitenberg controllers, noise on,\n"
     "            100 ms steps, 1 m walled arena): (a) one robot, (b) one robot and six static\n"
     "            100 x 100 mm boxes, (c) ten robots\n"
     "  fitness   evaluations per second of the three paper fitness scripts\n"
+    "  gp        tournaments per second of each method on obstacle avoidance, and program\n"
+    "            node-evaluations per second\n"
     "  all       both (default)\n\n"
     "  --repeats N   runs per measurement (default 5); min and median are reported\n";
 
@@ -102,11 +104,12 @@ int RunBench(const Args& argv) {
     }
   }
   if (args.Failed()) return kExitBadInput;
-  if (which != "sim" && which != "fitness" && which != "all")
-    return args.Error("unknown benchmark '" + which + "' (expected sim, fitness or all)");
+  if (which != "sim" && which != "fitness" && which != "gp" && which != "all")
+    return args.Error("unknown benchmark '" + which + "' (expected sim, fitness, gp or all)");
   int rc = kExitOk;
   if (which == "sim" || which == "all") rc = BenchSim(repeats);
   if (rc == kExitOk && (which == "fitness" || which == "all")) rc = BenchFitness(repeats);
+  if (rc == kExitOk && (which == "gp" || which == "all")) rc = BenchGp(repeats);
   return rc;
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 const char kHelp[] =
     "usage: kgp eval --controller C.json|braitenberg|constant:L,R --world W.json [--steps N]\n"
-    "                [--seed S] [--task T.fit] [--json]\n\n"
+    "                [--seed S] [--task T.fit [--motors commanded|measured]] [--json]\n\n"
     "Runs the controller on the world's first robot (other robots run the Braitenberg avoider)\n"
     "and prints the kgp sim metrics: distance, collisions, final pose, arena coverage; with\n"
     "--task also the mean of the fitness script over the steps.\n\n"
@@ -24,15 +24,17 @@ const char kHelp[] =
     "  --steps N        control steps (default 2000)\n"
     "  --seed S         seed of the noise streams (default 1)\n"
     "  --task T.fit     a fitness script to average over the steps\n"
+    "  --motors M       what the script's m1, m2 are: the commands (default, as in the paper)\n"
+    "                   or the wheel speeds the robot's actual motion implies (measured)\n"
     "  --json           print the summary as one JSON object\n";
 
 // Averages a fitness script over the first robot's steps.
 class FitnessMeter final : public sim::StepObserver {
  public:
-  explicit FitnessMeter(const expr::Program* program) : program_(program) {}
+  FitnessMeter(const expr::Program* program, bool measured) : program_(program), measured_(measured) {}
   void AfterStep(std::int64_t, std::size_t robot, const sim::RobotState& state) override {
     if (robot != 0 || !program_) return;
-    sum_ += expr::EvaluateFitness(*program_, gp::FitnessInputsFor(state), &report_);
+    sum_ += expr::EvaluateFitness(*program_, gp::FitnessInputsFor(state, measured_), &report_);
     ++count_;
   }
   double Mean() const { return count_ > 0 ? sum_ / count_ : 0; }
@@ -40,6 +42,7 @@ class FitnessMeter final : public sim::StepObserver {
 
  private:
   const expr::Program* program_;
+  bool measured_;
   double sum_ = 0;
   std::int64_t count_ = 0;
   expr::NonFiniteReport report_;
@@ -84,7 +87,7 @@ bool CompileTask(const std::string& path, expr::Program* program) {
 
 int RunEval(const Args& argv) {
   ArgReader args("eval", argv);
-  std::string controllerSpec, worldPath, taskPath;
+  std::string controllerSpec, worldPath, taskPath, motors = "commanded";
   long long steps = 2000;
   std::uint64_t seed = 1;
   bool json = false;
@@ -95,7 +98,8 @@ int RunEval(const Args& argv) {
     }
     if (args.Flag("--json")) json = true;
     else if (args.Value("--controller", &controllerSpec) || args.Value("--world", &worldPath) ||
-             args.Value("--task", &taskPath) || args.Value("--steps", &steps, 1, 1000000000LL) ||
+             args.Value("--task", &taskPath) || args.Value("--motors", &motors) ||
+             args.Value("--steps", &steps, 1, 1000000000LL) ||
              args.Value("--seed", &seed)) {
     } else {
       return args.Unknown();
@@ -103,6 +107,7 @@ int RunEval(const Args& argv) {
   }
   if (args.Failed()) return kExitBadInput;
   if (controllerSpec.empty() || worldPath.empty()) return args.Error("--controller and --world are required");
+  if (motors != "commanded" && motors != "measured") return args.Error("--motors: expected commanded or measured");
   sim::WorldDef def;
   if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
   if (def.robots.empty()) return args.Error("the world has no robot to drive");
@@ -113,7 +118,7 @@ int RunEval(const Args& argv) {
   if (!controllers.back()) return kExitBadInput;
   sim::World world(def, seed);
   for (std::size_t i = 1; i < world.RobotCount(); ++i) controllers.push_back(sim::MakeBraitenberg());
-  FitnessMeter meter(taskPath.empty() ? nullptr : &task);
+  FitnessMeter meter(taskPath.empty() ? nullptr : &task, motors == "measured");
   sim::SimSummary summary = sim::RunSimulation(world, controllers, steps, &meter);
   if (json) {
     base::Json j = sim::SummaryToJson(summary);

@@ -1,9 +1,9 @@
 // kgp fitness check|eval|disasm: compile a fitness script and report on it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -96,12 +96,6 @@ std::vector<std::string> ParamNames(const expr::Program& program) {
   return names;
 }
 
-bool IsParam(const expr::Program& program, const std::string& name) {
-  for (const expr::ParamInfo& p : program.Params())
-    if (p.name == name) return true;
-  return false;
-}
-
 // Applies NAME=VALUE assignments: params always, inputs too when `inputs` is given.
 bool Assign(const std::string& command, const Request& request, expr::Program* program, expr::FitnessInputs* inputs) {
   for (const auto& [name, text] : request.assignments) {
@@ -111,12 +105,12 @@ bool Assign(const std::string& command, const Request& request, expr::Program* p
       return false;
     }
     if (inputs && expr::SetInput(inputs, name, value)) continue;
-    if (IsParam(*program, name)) {
+    std::vector<std::string> known = ParamNames(*program);
+    if (std::find(known.begin(), known.end(), name) != known.end()) {
       if (program->SetParam(name, value)) continue;
       PrintError(command, "param '" + name + "' needs a finite value, not '" + text + "'");
       return false;
     }
-    std::vector<std::string> known = ParamNames(*program);
     if (inputs) known.insert(known.end(), expr::InputNames().begin(), expr::InputNames().end());
     std::string guess = expr::ClosestName(name, known);
     PrintError(command, "'" + name + "' is not " + (inputs ? "an input or " : "") + "a param of " + request.file +

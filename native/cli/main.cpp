@@ -22,7 +22,7 @@ const Command kCommands[] = {
     {"run", kgp::cli::RunRun, "evolve a controller from an experiment file"},
     {"eval", kgp::cli::RunEval, "run a controller in a world and measure what it does"},
     {"fitness", kgp::cli::RunFitness, "check, evaluate or disassemble a fitness script (.fit)"},
-    {"bench", kgp::cli::RunBench, "measure simulator and fitness-language speed"},
+    {"bench", kgp::cli::RunBench, "measure speed: simulator, fitness language, GP"},
 };
 
 void PrintUsage(std::FILE* out) {

@@ -126,5 +126,9 @@ printf '{"kgp": "controller/1", "method": "tree", "program": "(m1 (Add s0"}' >"$
 run eval --controller "$tmp/broken.json" --world assets/worlds/obstacle_test.json
 check "a broken controller program exits 2" $([ $rc = 2 ] && grep -q "broken.json" <<<"$err" && echo 0 || echo 1)
 
+# --- the CLI reference is the commands' own help
+scripts/gen-cli-doc "${kgp[*]}" "$tmp/cli.md" >/dev/null
+check "docs/cli.md is up to date (scripts/gen-cli-doc)" $(diff -q docs/cli.md "$tmp/cli.md" >/dev/null && echo 0 || echo 1)
+
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]

@@ -119,7 +119,9 @@ std::vector<Case> ReadCases(const std::string& path, std::vector<std::string>* e
   Case defaults, pending;
   bool open = false, justClosed = false;
   std::string line;
-  auto fail = [&](int at, const std::string& what) { errors->push_back(name + ":" + std::to_string(at) + ": " + what); };
+  auto fail = [&](int at, const std::string& what) {
+    errors->push_back(name + ":" + std::to_string(at) + ": " + what);
+  };
   for (int number = 1; std::getline(in, line); ++number) {
     std::string t = Trim(line);
     bool commentOnly = !t.empty() && t[0] == '#';
@@ -139,8 +141,10 @@ std::vector<Case> ReadCases(const std::string& path, std::vector<std::string>* e
     std::string error;
     if (expect != std::string::npos && !ParseExpectation(line.substr(expect + 8), &e, &error)) fail(number, error);
     if (commentOnly && !open) {  // another expectation for the case just closed
-      if (!justClosed) fail(number, "an expectation without a case");
-      else cases.back().expected.push_back(e);
+      if (!justClosed)
+        fail(number, "an expectation without a case");
+      else
+        cases.back().expected.push_back(e);
       continue;
     }
     if (!open) {
@@ -178,8 +182,10 @@ std::string Run(const Case& c) {
   for (const Diagnostic& d : diags) got.push_back(Describe(d.severity, d.line, d.column, d.message));
   const Expectation* value = nullptr;
   for (const Expectation& e : c.expected) {
-    if (e.isValue) value = &e;
-    else want.push_back(Describe(e.severity, e.line, e.column, e.message));
+    if (e.isValue)
+      value = &e;
+    else
+      want.push_back(Describe(e.severity, e.line, e.column, e.message));
   }
   std::string report;
   if (got != want) {
@@ -188,12 +194,14 @@ std::string Run(const Case& c) {
     report += "  expected:\n";
     for (const std::string& w : want) report += "    " + w + "\n";
   }
-  if (value && !ok) return report + "  expected value " + kgp::expr::FormatNumber(value->value) + " but it did not compile\n";
+  if (value && !ok)
+    return report + "  expected value " + kgp::expr::FormatNumber(value->value) + " but it did not compile\n";
   if (!value && ok) return report + "  expected errors but it compiled\n";
   if (!value) return report;
   double result = program.Evaluate(c.inputs);
   if (!Same(result, value->value))
-    report += "  value " + kgp::expr::FormatNumber(result) + ", expected " + kgp::expr::FormatNumber(value->value) + "\n";
+    report +=
+        "  value " + kgp::expr::FormatNumber(result) + ", expected " + kgp::expr::FormatNumber(value->value) + "\n";
   // The same value with folding off (folding must not change results) and in the tracing VM.
   kgp::expr::Program plain;
   Diagnostics ignored;

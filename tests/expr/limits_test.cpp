@@ -54,9 +54,10 @@ TEST_CASE("expr: nesting limit: 64 levels", "[expr][limits]") {
   Outcome parens = CompileText(Repeat("(", n) + "m1" + Repeat(")", n));
   CHECK(parens.ok);
   CHECK(CompileText(Repeat("-", n) + "m1").ok);
-  for (const std::string& deeper : {Repeat("(", n + 1) + "m1" + Repeat(")", n + 1), Repeat("-", n + 1) + "m1",
-                                    Repeat("not ", n + 1) + "m1", Repeat("abs(", n + 1) + "m1" + Repeat(")", n + 1),
-                                    Repeat("if m1 then 1 else ", n + 1) + "2", Repeat("m1 + (", 40) + "1" + Repeat(")", 40)}) {
+  for (const std::string& deeper :
+       {Repeat("(", n + 1) + "m1" + Repeat(")", n + 1), Repeat("-", n + 1) + "m1", Repeat("not ", n + 1) + "m1",
+        Repeat("abs(", n + 1) + "m1" + Repeat(")", n + 1), Repeat("if m1 then 1 else ", n + 1) + "2",
+        Repeat("m1 + (", 40) + "1" + Repeat(")", 40)}) {
     Outcome o = CompileText(deeper);
     CHECK_FALSE(o.ok);
     REQUIRE(o.diags.size() == 1);
@@ -89,7 +90,8 @@ TEST_CASE("expr: syntax-tree limit: 4096 nodes", "[expr][limits]") {
 
 TEST_CASE("expr: let limit: 256 bindings", "[expr][limits]") {
   std::string lets;
-  for (int i = 0; i < kgp::expr::kMaxLets; ++i) lets += "let v" + std::to_string(i) + " = m1 + " + std::to_string(i) + ";\n";
+  for (int i = 0; i < kgp::expr::kMaxLets; ++i)
+    lets += "let v" + std::to_string(i) + " = m1 + " + std::to_string(i) + ";\n";
   Outcome fits = CompileText(lets + "v0 + v255");
   CHECK(fits.ok);
   kgp::expr::FitnessInputs in;
@@ -120,15 +122,18 @@ TEST_CASE("expr: error limit: at most 20 errors, then a note", "[expr][limits]")
 
 TEST_CASE("expr: random bytes and random token soup never crash", "[expr][limits]") {
   kgp::base::Rng rng(42, 1);
-  const char* pieces[] = {"m1", "s[", "]", "(", ")", "+", "-", "*", "/", "%", "<", "==", "and", "or", "not", "if",
-                          "then", "else", "let", "param", "=", ";", "1", "0", "1e308", "abs(", "min(", "sum(s)",
-                          ",", "x", "alpha", "\n", "#", "@", "1/0", "sqrt(", "l[m1]", "clamp("};
+  const char* pieces[] = {"m1",    "s[", "]",   "(",  ")",     "+",     "-",     "*",      "/",   "%",
+                          "<",     "==", "and", "or", "not",   "if",    "then",  "else",   "let", "param",
+                          "=",     ";",  "1",   "0",  "1e308", "abs(",  "min(",  "sum(s)", ",",   "x",
+                          "alpha", "\n", "#",   "@",  "1/0",   "sqrt(", "l[m1]", "clamp("};
   for (int round = 0; round < 300; ++round) {
     std::string source;
     int length = static_cast<int>(kgp::base::UniformInt(rng, 200));
     for (int i = 0; i < length; ++i) {
-      if (round % 3 == 0) source += static_cast<char>(kgp::base::UniformInt(rng, 256));
-      else source += std::string(pieces[kgp::base::UniformInt(rng, std::size(pieces))]) + " ";
+      if (round % 3 == 0)
+        source += static_cast<char>(kgp::base::UniformInt(rng, 256));
+      else
+        source += std::string(pieces[kgp::base::UniformInt(rng, std::size(pieces))]) + " ";
     }
     Outcome o = CompileText(source);
     CHECK(o.diags.size() <= static_cast<std::size_t>(kgp::expr::kMaxErrors + 1 + 300));  // warnings are not capped

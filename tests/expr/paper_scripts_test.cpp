@@ -46,10 +46,10 @@ FitnessInputs Step(double m1, double m2, std::initializer_list<double> s = {}, s
 // alpha * (|m1| + |m2| - |m1 - m2|) - beta * (s0 + ... + s7), alpha 10, beta 1.
 TEST_CASE("expr: obstacle avoidance (equation 3.4)", "[expr][paper]") {
   Program p = CompileAsset("obstacle_avoidance.fit");
-  CHECK(p.Evaluate(Step(10, 10)) == 200);                                // full speed ahead, nothing near
-  CHECK(p.Evaluate(Step(5, -5)) == 0);                                   // spinning on the spot
+  CHECK(p.Evaluate(Step(10, 10)) == 200);                                 // full speed ahead, nothing near
+  CHECK(p.Evaluate(Step(5, -5)) == 0);                                    // spinning on the spot
   CHECK(p.Evaluate(Step(10, 5, {100, 200, 0, 0, 0, 0, 0, 50})) == -250);  // 10*10 - 350
-  CHECK(p.Evaluate(Step(-7, -3, {1023, 1023, 1023, 1023, 1023, 1023, 1023, 1023})) == -8124);  // 10*6 - 8184
+  CHECK(p.Evaluate(Step(-7, -3, {1023, 1023, 1023, 1023, 1023, 1023, 1023, 1023})) == -8124);      // 10*6 - 8184
   CHECK(p.Evaluate(Step(0, 0, {0, 0, 0, 0, 0, 0, 0, 0}, {50, 50, 50, 50, 50, 50, 50, 50})) == 0);  // light ignored
 
   Program tuned = CompileAsset("obstacle_avoidance.fit", {{"alpha", 2}, {"beta", 0.5}});

@@ -315,14 +315,14 @@ TEST_CASE("expr: FormatNumber gives the shortest exact text", "[expr]") {
 TEST_CASE("expr: ClosestName suggests a near miss or nothing", "[expr]") {
   using kgp::expr::ClosestName;
   const std::vector<std::string> names = {"alpha", "beta", "m1", "m2", "s0", "speed", "If"};
-  CHECK(ClosestName("alpah", names) == "alpha");   // a swap is one edit
+  CHECK(ClosestName("alpah", names) == "alpha");  // a swap is one edit
   CHECK(ClosestName("alpa", names) == "alpha");
   CHECK(ClosestName("bet", names) == "beta");
-  CHECK(ClosestName("S0", names) == "s0");          // case alone beats other one-edit matches
+  CHECK(ClosestName("S0", names) == "s0");  // case alone beats other one-edit matches
   CHECK(ClosestName("spede", names) == "speed");
   CHECK(ClosestName("gamma", names).empty());
-  CHECK(ClosestName("q", names).empty());            // one letter: no guess
-  CHECK(ClosestName("alpha", names).empty());        // itself is not a suggestion
+  CHECK(ClosestName("q", names).empty());      // one letter: no guess
+  CHECK(ClosestName("alpha", names).empty());  // itself is not a suggestion
   CHECK(ClosestName(std::string(100, 'a'), names).empty());
 }
 

@@ -1,0 +1,125 @@
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "core/base/hash.h"
+#include "core/exp/experiment.h"
+#include "core/exp/run.h"
+#include "core/gp/registry.h"
+#include "core/sim/sim_run.h"
+#include "core/sim/world.h"
+#include "tests/sim/sim_test_util.h"
+
+using namespace kgp;
+
+namespace {
+
+bool ReadFromRepo(const std::string& path, std::string* text, std::string* error) {
+  *text = sim::testing::ReadText(sim::testing::SourcePath(path));
+  if (text->empty()) *error = "cannot open '" + path + "'";
+  return !text->empty();
+}
+
+exp::ExperimentDef LoadAsset(const std::string& name, std::vector<std::string> settings = {}) {
+  std::string file = "assets/experiments/" + name + ".json", text, error;
+  REQUIRE(ReadFromRepo(file, &text, &error));
+  exp::ExperimentDef def;
+  base::Diagnostics ds;
+  REQUIRE(exp::LoadExperiment(text, file, ReadFromRepo, settings, &def, &ds));
+  return def;
+}
+
+std::string StatsHash(const exp::ExperimentDef& def) {
+  base::Diagnostics ds;
+  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
+  REQUIRE(run);
+  run->Start();
+  while (!run->Finished()) run->RunGeneration();
+  base::Hasher h;
+  h.Add(run->StatsCsv());
+  h.Add(run->BestController().dump());
+  h.Add(run->World().StateHash());
+  return h.HexDigest();
+}
+
+// Mean collision fraction and distance of a controller over a few noise seeds of a world.
+struct Behaviour {
+  double collisions = 0, distance = 0;
+};
+
+Behaviour Measure(const exp::ExperimentDef& def, const std::string& program, std::int64_t steps) {
+  exp::ControllerDef c;
+  c.method = def.method;
+  c.params = def.methodParams;
+  c.motorDivisor = def.evolution.motorDivisor;
+  c.program = program;
+  Behaviour b;
+  const int seeds = 3;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    base::Diagnostics ds;
+    std::vector<std::unique_ptr<sim::Controller>> controllers;
+    controllers.push_back(exp::MakeProgramController(c, def.testWorlds[0].khepera.maxCommand, &ds));
+    REQUIRE(controllers[0]);
+    sim::World world(def.testWorlds[0], static_cast<std::uint64_t>(seed));
+    sim::SimSummary s = sim::RunSimulation(world, controllers, steps);
+    b.collisions += static_cast<double>(s.robots[0].collisions) / steps / seeds;
+    b.distance += s.robots[0].distance / seeds;
+  }
+  return b;
+}
+
+}  // namespace
+
+// Checked by the native and the WebAssembly test binaries alike: a short run of each method
+// must produce the same statistics, champion and world everywhere.
+TEST_CASE("golden hashes of short runs per method", "[exp][golden]") {
+  const std::vector<std::string> small = {"evolution.population=20", "evolution.generations=3",
+                                          "evolution.steps_per_eval=5"};
+  std::vector<std::string> tree = small, linear = small;
+  linear.push_back("method.name=linear");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", tree)) == "01bfc2db3fcdd462");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "9e97bc701073b09f");
+}
+
+TEST_CASE("a run resumed from a snapshot ends like an uninterrupted run", "[exp]") {
+  exp::ExperimentDef def = LoadAsset("wall_tree", {"evolution.population=20", "evolution.generations=6",
+                                                   "evolution.steps_per_eval=5"});
+  base::Diagnostics ds;
+  std::unique_ptr<exp::Run> whole = exp::Run::Create(def, &ds);
+  whole->Start();
+  base::Json snapshot;
+  while (!whole->Finished()) {
+    whole->RunGeneration();
+    if (whole->Generation() == 2) snapshot = base::Json::parse(whole->Snapshot().dump());
+  }
+  std::unique_ptr<exp::Run> resumed = exp::Run::Create(def, &ds);
+  REQUIRE(resumed->Resume(snapshot, &ds));
+  while (!resumed->Finished()) resumed->RunGeneration();
+  CHECK(resumed->StatsCsv() == whole->StatsCsv());
+  CHECK(resumed->BestController() == whole->BestController());
+  CHECK(resumed->Snapshot() == whole->Snapshot());
+}
+
+// Learning is real: the champion after 100 generations avoids obstacles on the held-out test
+// world clearly better than the champion of generation 0 (over 10 seeds).
+TEST_CASE("evolution learns obstacle avoidance", "[exp][slow]") {
+  Behaviour first, last;
+  const int seeds = 10;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    exp::ExperimentDef def = LoadAsset("obstacle_tree", {"seed=" + std::to_string(seed)});
+    base::Diagnostics ds;
+    std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
+    run->Start();
+    while (!run->Finished()) run->RunGeneration();
+    Behaviour b0 = Measure(run->Experiment(), run->History().front().bestProgram, 2000);
+    Behaviour bn = Measure(run->Experiment(), run->History().back().bestProgram, 2000);
+    first.collisions += b0.collisions / seeds;
+    first.distance += b0.distance / seeds;
+    last.collisions += bn.collisions / seeds;
+    last.distance += bn.distance / seeds;
+  }
+  WARN("generation 0: collisions " << first.collisions << ", distance " << first.distance << " mm; final: "
+                                   << last.collisions << ", " << last.distance << " mm");
+  CHECK(last.collisions < 0.5 * first.collisions);
+  CHECK(last.distance > 1.2 * first.distance);
+}

@@ -1,0 +1,376 @@
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "core/base/hash.h"
+#include "core/gp/linear_method.h"
+#include "core/gp/registry.h"
+#include "core/gp/tree_method.h"
+#include "tests/gp/gp_test_util.h"
+
+using namespace kgp;
+using namespace kgp::gp;
+using namespace kgp::gp::testing;
+
+namespace {
+
+// A tournament's worth of indices: 4 distinct individuals.
+void DrawFour(base::Rng& rng, int size, int out[4]) {
+  for (int k = 0; k < 4; ++k) {
+    bool fresh = false;
+    while (!fresh) {
+      out[k] = static_cast<int>(base::UniformInt(rng, static_cast<std::uint32_t>(size)));
+      fresh = true;
+      for (int j = 0; j < k; ++j) fresh = fresh && out[j] != out[k];
+    }
+  }
+}
+
+// The obstacle-avoidance motor part, in integers: |m1| + |m2| − |m1 − m2|.
+std::int64_t Score(ProgramOutputs o) {
+  std::int64_t a = o.m1, b = o.m2;
+  return std::llabs(a) + std::llabs(b) - std::llabs(a - b);
+}
+
+// Tournaments like the evolution loop's: run four, breed the best two into the worst two.
+// Hashes every output, every final program text and measure.
+std::string Tournaments(Method* m, std::uint64_t seed, int population, int tournaments) {
+  base::Rng rng = base::MakeRng(seed, "gp.test");
+  m->Initialize(rng, population);
+  base::Hasher h;
+  for (int t = 0; t < tournaments; ++t) {
+    int idx[4];
+    DrawFour(rng, population, idx);
+    ProgramInputs in = RandomInputs(rng);
+    std::int64_t score[4];
+    for (int k = 0; k < 4; ++k) {
+      ProgramOutputs o = m->Run(idx[k], in);
+      h.Add(o.m1);
+      h.Add(o.m2);
+      score[k] = Score(o);
+    }
+    int order[4] = {0, 1, 2, 3};  // best first; ties by position
+    for (int i = 1; i < 4; ++i)
+      for (int j = i; j > 0 && score[order[j]] > score[order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
+    m->Breed(rng, idx[order[0]], idx[order[1]], idx[order[2]], idx[order[3]], {});
+  }
+  for (int i = 0; i < population; ++i) {
+    h.Add(m->ProgramText(i));
+    h.Add(m->Measure(i).size);
+  }
+  return h.HexDigest();
+}
+
+base::Json ParseJsonOrFail(const std::string& text) {
+  base::Json j;
+  base::Diagnostics ds;
+  REQUIRE(base::ParseJson(text, &j, &ds));
+  return j;
+}
+
+std::string LoadError(Method* m, const std::string& jsonText) {
+  base::Diagnostics ds;
+  if (m->Load(ParseJsonOrFail(jsonText), &ds)) return "(loaded)";
+  return First(ds);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Parameters and the registry
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("method parameters resolve to every default and read back", "[gp]") {
+  base::Diagnostics ds;
+  auto tree = CreateMethod("tree", base::Json(), "/method", &ds);
+  REQUIRE(tree);
+  CHECK(tree->Params() == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8, "max_size": 256,
+      "crossover_probability": 0.9, "crossover_points": "koza", "subtree_mutation_probability": 0,
+      "mutation_depth": 3})J"));
+  auto linear = CreateMethod("linear", base::Json::object(), "/method", &ds);
+  REQUIRE(linear);
+  CHECK(linear->Params() == ParseJsonOrFail(R"J({"max_instructions": 32, "crossover_probability": 0.9,
+      "mutation_probability": 0.05, "memory": false})J"));
+  CHECK(ds.empty());
+
+  base::Json custom = ParseJsonOrFail(R"J({"init": "ramped", "max_depth": 10, "init_depth": 6,
+      "crossover_points": "uniform", "subtree_mutation_probability": 0.1})J");
+  auto t2 = CreateMethod("tree", custom, "/method", &ds);
+  REQUIRE(t2);
+  base::Json resolved = t2->Params();
+  CHECK(resolved["init"] == "ramped");
+  CHECK(resolved["max_size"] == 256);
+  auto t3 = CreateMethod("tree", resolved, "/method", &ds);
+  REQUIRE(t3);
+  CHECK(t3->Params() == resolved);
+  CHECK(MethodNames() == std::vector<std::string>{"tree", "linear"});
+}
+
+TEST_CASE("bad method parameters are located by JSON path", "[gp]") {
+  auto error = [](const std::string& name, const std::string& params) {
+    base::Diagnostics ds;
+    auto m = CreateMethod(name, ParseJsonOrFail(params), "/method", &ds);
+    CHECK_FALSE(m);
+    return First(ds);
+  };
+  CHECK(error("tree", R"J({"max_dept": 5})J") == "/method/max_dept: unknown key 'max_dept'");
+  CHECK(error("tree", R"J({"max_depth": 65})J") == "/method/max_depth: value 65 is out of range [0, 64]");
+  CHECK(error("tree", R"J({"max_size": 0})J") == "/method/max_size: value 0 is out of range [1, 2048]");
+  CHECK(error("tree", R"J({"init": "half"})J") == "/method/init: unknown value 'half' (expected one of: full, grow, ramped)");
+  CHECK(error("tree", R"J({"init_depth": 9})J") == "/method/init_depth: init_depth 9 exceeds max_depth 8");
+  CHECK(error("tree", R"J({"max_depth": 2})J") == "/method/init_depth: init_depth 4 exceeds max_depth 2");
+  CHECK(error("tree", R"J({"crossover_probability": 1.5})J") ==
+        "/method/crossover_probability: value 1.5 is out of range [0.0, 1.0]");
+  CHECK(error("tree", R"J([1])J") == "/method: expected an object, found an array");
+  CHECK(error("linear", R"J({"memory": 1})J") == "/method/memory: expected true or false, found a number");
+  CHECK(error("linear", R"J({"max_instructions": 0})J") == "/method/max_instructions: value 0 is out of range [1, 4096]");
+  CHECK(error("linear", R"J({"max_depth": 8})J") == "/method/max_depth: unknown key 'max_depth'");
+  CHECK(error("tre", "{}") == "/method: unknown method 'tre' (did you mean 'tree'?); the methods are tree, linear");
+  CHECK(error("Linear", "{}") == "/method: unknown method 'Linear' (did you mean 'linear'?); the methods are tree, linear");
+  CHECK(error("adf", "{}") == "/method: unknown method 'adf'; the methods are tree, linear");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tree method
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("the tree method breeds valid individuals within its limits", "[gp]") {
+  TreeParams params;
+  params.init = TreeInit::kRamped;
+  params.maxDepth = 6;
+  params.maxSize = 60;
+  params.subtreeMutationProbability = 0.3;
+  TreeMethod m(params);
+  base::Rng rng(31);
+  m.Initialize(rng, 20);
+  CHECK(m.PopulationSize() == 20);
+  for (int n = 0; n < 2000; ++n) {
+    int idx[4];
+    DrawFour(rng, 20, idx);
+    m.Breed(rng, idx[0], idx[1], idx[2], idx[3], {});
+    for (int k : {idx[2], idx[3]}) REQUIRE(ValidateProgram(m.Individual(k), params.Limits()).empty());
+  }
+  for (int i = 0; i < 20; ++i) {
+    Complexity c = m.Measure(i);
+    CHECK(c.size == ProgramSize(m.Individual(i)));
+    CHECK(c.structural == c.size);
+    CHECK(c.evaluational == c.size);
+  }
+}
+
+TEST_CASE("tree breeding copies winners and crosses the copies", "[gp]") {
+  TreeParams params;
+  params.crossoverProbability = 0;
+  TreeMethod m(params);
+  base::Rng rng(32);
+  m.Initialize(rng, 4);
+  std::string w0 = m.ProgramText(0), w1 = m.ProgramText(1);
+  m.Breed(rng, 0, 1, 2, 3, {});
+  CHECK(m.ProgramText(2) == w0);
+  CHECK(m.ProgramText(3) == w1);
+  CHECK(m.ProgramText(0) == w0);
+
+  params.crossoverProbability = 1;
+  TreeMethod x(params);
+  x.Initialize(rng, 4);
+  int changed = 0;
+  for (int n = 0; n < 20; ++n) {
+    x.Breed(rng, 0, 1, 2, 3, {});
+    changed += x.ProgramText(2) != x.ProgramText(0);
+    int total = ProgramSize(x.Individual(2)) + ProgramSize(x.Individual(3));
+    CHECK(total == ProgramSize(x.Individual(0)) + ProgramSize(x.Individual(1)));
+  }
+  CHECK(changed > 10);
+}
+
+TEST_CASE("tree program text is set, shown and limited", "[gp]") {
+  TreeMethod m;
+  base::Rng rng(33);
+  m.Initialize(rng, 3);
+  base::Diagnostics ds;
+  REQUIRE(m.SetProgramText(1, "(m1 (Add s0 (Div l3 120)))\n(m2 (SHR s1 2))\n", &ds));
+  CHECK(m.ProgramText(1) == "(m1 (Add s0 (Div l3 120)))\n(m2 (SHR s1 2))\n");
+  ProgramOutputs o = m.Run(1, CountingInputs(100, 200));
+  CHECK(o.m1 == 101);
+  CHECK(o.m2 == 25);
+  CHECK(m.Measure(1).size == 8);
+  std::string before = m.ProgramText(2);
+  CHECK_FALSE(m.SetProgramText(2, "(m1 (Add s0))", &ds));
+  CHECK(First(ds) == "1:6: 'Add' takes 2 arguments, found 1");
+  CHECK(m.ProgramText(2) == before);
+}
+
+TEST_CASE("a tree population saves and loads exactly", "[gp]") {
+  TreeMethod m;
+  base::Rng rng(34);
+  m.Initialize(rng, 12);
+  for (int n = 0; n < 30; ++n) m.Breed(rng, n % 12, (n + 1) % 12, (n + 2) % 12, (n + 3) % 12, {});
+  base::Json saved = m.Save();
+  CHECK(saved["method"] == "tree");
+  CHECK(saved["population"].size() == 12);
+  TreeMethod other;
+  base::Diagnostics ds;
+  REQUIRE(other.Load(ParseJsonOrFail(base::DumpJson(saved)), &ds));
+  CHECK(ds.empty());
+  REQUIRE(other.PopulationSize() == 12);
+  for (int i = 0; i < 12; ++i) CHECK(other.Individual(i) == m.Individual(i));
+  CHECK(other.Save() == saved);
+}
+
+TEST_CASE("corrupt tree populations are rejected with located errors", "[gp]") {
+  TreeMethod m;
+  base::Rng rng(35);
+  m.Initialize(rng, 2);
+  std::string before = m.ProgramText(0);
+  CHECK(LoadError(&m, "[]") == "/: expected an object, found an array");
+  CHECK(LoadError(&m, "{}") == "/: missing required key 'method'");
+  CHECK(LoadError(&m, R"J({"method": "linear", "population": ["a = s0 + 1"]})J") ==
+        "/method: the population is for method 'linear', not 'tree'");
+  CHECK(LoadError(&m, R"J({"method": "tree"})J") == "/: missing required key 'population'");
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": []})J") ==
+        "/population: expected an array of 1 to 1048576 program texts, found an array of 0");
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": "(m1 s0)"})J") ==
+        "/population: expected an array of 1 to 1048576 program texts, found a string");
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": ["(m1 s0)(m2 s1)", 3]})J") ==
+        "/population/1: expected a program text (a string), found a number");
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": ["(m1 s0)\n(m2 (Ad s1 s2))"]})J") ==
+        "/population/0: line 2, column 6: unknown function 'Ad' (did you mean 'Add'?)");
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": ["(m1 s0)(m2 s1)"], "extra": 1})J") ==
+        "/extra: unknown key 'extra'");
+  std::string deep = "(m1 s0)(m2 (Add (Add (Add (Add (Add (Add (Add (Add (Add 1 1) 1) 1) 1) 1) 1) 1) 1) 1))";
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": [")J" + deep + R"J("]})J") ==
+        "/population/0: line 1, column 8: the m2 tree has depth 9; the maximum is 8");
+  CHECK(m.PopulationSize() == 2);
+  CHECK(m.ProgramText(0) == before);
+  CHECK(LoadError(&m, R"J({"method": "tree", "population": ["(m1 s0)(m2 s1)"]})J") == "(loaded)");
+  CHECK(m.PopulationSize() == 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Linear method
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("the linear method breeds valid individuals within its limit", "[gp]") {
+  LinearParams params;
+  params.maxInstructions = 10;
+  params.mutationProbability = 0.2;
+  LinearMethod m(params);
+  base::Rng rng(41);
+  m.Initialize(rng, 20);
+  for (int i = 0; i < 20; ++i) REQUIRE(ValidateLinear(m.Individual(i), 10).empty());
+  for (int n = 0; n < 2000; ++n) {
+    int idx[4];
+    DrawFour(rng, 20, idx);
+    m.Breed(rng, idx[0], idx[1], idx[2], idx[3], {});
+    for (int k : {idx[2], idx[3]}) REQUIRE(ValidateLinear(m.Individual(k), 10).empty());
+  }
+  for (int i = 0; i < 20; ++i) CHECK(m.Measure(i).size == m.Individual(i).size());
+}
+
+TEST_CASE("linear memory keeps registers per individual until reset", "[gp]") {
+  LinearParams params;
+  params.memory = true;
+  LinearMethod m(params);
+  base::Rng rng(42);
+  m.Initialize(rng, 4);
+  base::Diagnostics ds;
+  REQUIRE(m.SetProgramText(0, "a = a + 1\nm1 = a + 0\nm2 = a SHL 1\n", &ds));
+  REQUIRE(m.SetProgramText(1, "b = b + 10\nm1 = b + 0\n", &ds));
+  ProgramInputs in;
+  CHECK(m.Run(0, in).m1 == 1);
+  CHECK(m.Run(0, in).m1 == 2);
+  CHECK(m.Run(1, in).m1 == 10);
+  ProgramOutputs o = m.Run(0, in);
+  CHECK(o.m1 == 3);
+  CHECK(o.m2 == 6);
+  CHECK(m.State(0).reg[2] == 3);
+  base::Json saved = m.Save();
+  REQUIRE(saved.contains("registers"));
+  m.ResetState(0);
+  CHECK(m.Run(0, in).m1 == 1);
+  CHECK(m.Run(1, in).m1 == 20);
+
+  LinearMethod restored(params);
+  REQUIRE(restored.Load(saved, &ds));
+  CHECK(restored.Run(0, in).m1 == 4);  // continues from the saved registers
+  m.Breed(rng, 0, 1, 2, 3, {});
+  CHECK(m.State(2).reg[2] == 0);  // a child starts from zero
+
+  LinearMethod memoryless;
+  memoryless.Initialize(rng, 1);
+  REQUIRE(memoryless.SetProgramText(0, "a = a + 1\nm1 = a + 0\n", &ds));
+  CHECK(memoryless.Run(0, in).m1 == 1);
+  CHECK(memoryless.Run(0, in).m1 == 1);
+  CHECK_FALSE(memoryless.Save().contains("registers"));
+}
+
+TEST_CASE("a linear population saves and loads exactly", "[gp]") {
+  LinearMethod m;
+  base::Rng rng(43);
+  m.Initialize(rng, 10);
+  base::Json saved = m.Save();
+  LinearMethod other;
+  base::Diagnostics ds;
+  REQUIRE(other.Load(ParseJsonOrFail(base::DumpJson(saved)), &ds));
+  for (int i = 0; i < 10; ++i) CHECK(other.Individual(i) == m.Individual(i));
+  CHECK(other.Save() == saved);
+}
+
+TEST_CASE("corrupt linear populations are rejected with located errors", "[gp]") {
+  LinearMethod m;
+  CHECK(LoadError(&m, R"J({"method": "linear", "population": ["a = s0 + 1\nm1 = q + 2"]})J") ==
+        "/population/0: line 2, column 6: expected a register (s0..s7, l0..l7, a..f), found 'q'");
+  CHECK(LoadError(&m, R"J({"method": "linear", "population": [""]})J") ==
+        "/population/0: line 1, column 1: the program has no instructions");
+  CHECK(LoadError(&m, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": [[0,0,0,0,0,0,0,0]]})J") ==
+        "/registers: registers are saved only with the memory option");
+  LinearParams params;
+  params.memory = true;
+  LinearMethod mem(params);
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": [[0,0,0]]})J") ==
+        "/registers: element 0: expected [m1, m2, a, b, c, d, e, f] as 32-bit integers");
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": [[0,0,0,0,0,0,0,4294967296]]})J") ==
+        "/registers: element 0: expected [m1, m2, a, b, c, d, e, f] as 32-bit integers");
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": []})J") ==
+        "/registers: expected one register array per individual (1)");
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"]})J") == "(loaded)");
+  std::string many;
+  for (int i = 0; i < 33; ++i) many += "a = s0 + 1\\n";
+  CHECK(LoadError(&m, R"J({"method": "linear", "population": [")J" + many + R"J("]})J") ==
+        "/population/0: line 33, column 1: more than 32 instructions (the maximum)");
+  CHECK(m.PopulationSize() == 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Determinism
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("tree GP golden hash", "[gp]") {
+  TreeMethod m;
+  CHECK(Tournaments(&m, 2024, 24, 400) == "54e0a2dc58a7e09c");
+  TreeParams params;
+  params.init = TreeInit::kRamped;
+  params.crossoverPoints = PointSelection::kUniform;
+  params.subtreeMutationProbability = 0.2;
+  TreeMethod options(params);
+  CHECK(Tournaments(&options, 7, 24, 400) == "40087fb8ff65f00a");
+}
+
+TEST_CASE("linear GP golden hash", "[gp]") {
+  LinearMethod m;
+  CHECK(Tournaments(&m, 2024, 24, 400) == "3dca36baf5a6280e");
+  LinearParams params;
+  params.memory = true;
+  params.maxInstructions = 64;
+  LinearMethod options(params);
+  CHECK(Tournaments(&options, 7, 24, 400) == "85a0c1c50fb1c829");
+}
+
+TEST_CASE("the same seed gives the same run", "[gp]") {
+  TreeMethod a, b;
+  CHECK(Tournaments(&a, 99, 16, 200) == Tournaments(&b, 99, 16, 200));
+  LinearMethod c, d;
+  CHECK(Tournaments(&c, 99, 16, 200) == Tournaments(&d, 99, 16, 200));
+  TreeMethod e;
+  CHECK(Tournaments(&e, 100, 16, 200) != Tournaments(&a, 99, 16, 200));
+}
