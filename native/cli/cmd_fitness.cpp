@@ -1,4 +1,6 @@
 // kgp fitness check|eval|disasm: compile a fitness script and report on it.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,6 +85,11 @@ bool ParseNumber(const std::string& text, double* out) {
 }
 
 bool ReadSource(const std::string& file, std::string* source, std::string* error) {
+  struct stat info;
+  if (file != "-" && ::stat(file.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    *error = "'" + file + "' is a folder, not a fitness script";
+    return false;
+  }
   if (file != "-") return ReadFile(file, source, error);
   std::ostringstream ss;
   ss << std::cin.rdbuf();
