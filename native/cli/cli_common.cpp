@@ -30,6 +30,12 @@ bool ArgReader::Next() {
 
 bool ArgReader::Flag(std::string_view name) { return Current() == name; }
 
+bool ArgReader::Help(const char* text) {
+  if (Current() != "--help" && Current() != "-h") return false;
+  std::fputs(text, stdout);
+  return true;
+}
+
 bool ArgReader::TakeValue(std::string_view name, std::string* out) {
   const std::string& a = Current();
   if (a == name) {
@@ -132,6 +138,13 @@ bool ReadFile(const std::string& path, std::string* contents, std::string* error
   }
   *contents = ss.str();
   return true;
+}
+
+bool ReadInput(std::string_view command, const std::string& path, std::string* contents) {
+  std::string error;
+  if (ReadFile(path, contents, &error)) return true;
+  PrintError(command, error);
+  return false;
 }
 
 bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error) {

@@ -33,6 +33,8 @@ class ArgReader {
   const std::string& Current() const { return args_[index_]; }
   /// True (and consumes it) if the current argument is `name`.
   bool Flag(std::string_view name);
+  /// If the current argument is --help or -h: prints `text` to stdout and returns true.
+  bool Help(const char* text);
   /// `name VALUE` or `name=VALUE`; converts the value; an unparsable value is an error.
   bool Value(std::string_view name, std::string* out);
   bool Value(std::string_view name, long long* out, long long min, long long max);
@@ -59,6 +61,8 @@ class ArgReader {
 
 /// Reads a whole file; false with `error` set on failure.
 bool ReadFile(const std::string& path, std::string* contents, std::string* error);
+/// ReadFile that reports a failure as "kgp COMMAND: ..." on stderr.
+bool ReadInput(std::string_view command, const std::string& path, std::string* contents);
 /// Writes via a temporary file in the same folder and a rename, so readers never see a
 /// half-written file; false with `error` set on failure.
 bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error);

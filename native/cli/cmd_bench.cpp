@@ -93,10 +93,7 @@ int RunBench(const Args& argv) {
   std::string which = "all";
   int repeats = 5;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Value("--repeats", &repeats, 1, 1000)) {
     } else if (args.Positional(&which)) {
     } else {

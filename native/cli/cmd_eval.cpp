@@ -56,10 +56,7 @@ std::unique_ptr<sim::Controller> LoadController(const std::string& spec, double 
     return builtin;
   }
   std::string text;
-  if (!ReadFile(spec, &text, &error)) {
-    PrintError("eval", error);
-    return nullptr;
-  }
+  if (!ReadInput("eval", spec, &text)) return nullptr;
   exp::ControllerDef def;
   base::Diagnostics ds;
   if (!exp::ParseController(text, &def, &ds)) {
@@ -70,11 +67,8 @@ std::unique_ptr<sim::Controller> LoadController(const std::string& spec, double 
 }
 
 bool CompileTask(const std::string& path, expr::Program* program) {
-  std::string text, error;
-  if (!ReadFile(path, &text, &error)) {
-    PrintError("eval", error);
-    return false;
-  }
+  std::string text;
+  if (!ReadInput("eval", path, &text)) return false;
   base::Diagnostics ds;
   if (!expr::Compile(text, program, &ds)) {
     PrintDiagnostics(path, ds, text);
@@ -92,10 +86,7 @@ int RunEval(const Args& argv) {
   std::uint64_t seed = 1;
   bool json = false;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Flag("--json")) json = true;
     else if (args.Value("--controller", &controllerSpec) || args.Value("--world", &worldPath) ||
              args.Value("--task", &taskPath) || args.Value("--motors", &motors) ||

@@ -20,10 +20,7 @@ int RunImportWorld(const Args& argv) {
   ArgReader args("import-world", argv);
   std::string input, output;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Value("-o", &output) || args.Value("--output", &output)) {
     } else if (input.empty() && args.Positional(&input)) {
     } else {
@@ -33,10 +30,7 @@ int RunImportWorld(const Args& argv) {
   if (args.Failed()) return kExitBadInput;
   if (input.empty() || output.empty()) return args.Error("expected FILE.world and -o W.json");
   std::string text, error;
-  if (!ReadFile(input, &text, &error)) {
-    PrintError("import-world", error);
-    return kExitBadInput;
-  }
+  if (!ReadInput("import-world", input, &text)) return kExitBadInput;
   sim::WorldDef def;
   base::Diagnostics ds;
   if (!sim::ParseClassicWorld(text, &def, &ds)) {

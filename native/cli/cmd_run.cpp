@@ -70,11 +70,8 @@ bool WriteSnapshot(const exp::Run& run, const std::string& dir) {
 }
 
 std::unique_ptr<exp::Run> LoadRun(const std::string& file, const std::vector<std::string>& settings) {
-  std::string text, error;
-  if (!ReadFile(file, &text, &error)) {
-    PrintError("run", error);
-    return nullptr;
-  }
+  std::string text;
+  if (!ReadInput("run", file, &text)) return nullptr;
   exp::ExperimentDef def;
   base::Diagnostics ds;
   if (!exp::LoadExperiment(text, file, ReadFileForCore, settings, &def, &ds)) {
@@ -92,13 +89,10 @@ bool ResumeFromLastSnapshot(exp::Run* run, const std::string& dir) {
     run->Start();  // interrupted before the first snapshot: start over
     return true;
   }
-  std::string path = dir + "/snapshots/" + names.back(), text, error;
+  std::string path = dir + "/snapshots/" + names.back(), text;
   base::Json snapshot;
   base::Diagnostics ds;
-  if (!ReadFile(path, &text, &error)) {
-    PrintError("run", error);
-    return false;
-  }
+  if (!ReadInput("run", path, &text)) return false;
   if (!base::ParseJson(text, &snapshot, &ds) || !run->Resume(snapshot, &ds)) {
     PrintDiagnostics(path, ds, text);
     return false;
@@ -150,10 +144,7 @@ int RunRun(const Args& argv) {
   std::string value;
   long long seed = -1, generations = -1;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Flag("--quiet")) o.quiet = true;
     else if (args.Value("--set", &value)) o.settings.push_back(value);
     else if (args.Value("--seed", &seed, 0, (1LL << 53)) || args.Value("--generations", &generations, 1, 10000000) ||

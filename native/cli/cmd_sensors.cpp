@@ -36,10 +36,7 @@ int RunSensors(const Args& argv) {
   std::uint64_t seed = 1;
   bool json = false, noNoise = false;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Flag("--json")) json = true;
     else if (args.Flag("--no-noise")) noNoise = true;
     else if (args.Value("--world", &worldPath) || args.Value("--robot", &robot, 0, 1000000) ||

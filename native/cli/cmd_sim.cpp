@@ -44,10 +44,7 @@ int RunSim(const Args& argv) {
   std::uint64_t seed = 1;
   bool json = false;
   while (args.Next()) {
-    if (args.Flag("--help") || args.Flag("-h")) {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
+    if (args.Help(kHelp)) return kExitOk;
     if (args.Flag("--json")) json = true;
     else if (args.Value("--world", &worldPath) || args.Value("--controller", &controllerSpec) ||
              args.Value("--steps", &steps, 0, 1000000000LL) || args.Value("--seed", &seed) ||

@@ -123,3 +123,33 @@ TEST_CASE("evolution learns obstacle avoidance", "[exp][slow]") {
   CHECK(last.collisions < 0.5 * first.collisions);
   CHECK(last.distance > 1.2 * first.distance);
 }
+
+TEST_CASE("a robot stuck in a cage is rescued when rescue is on", "[exp]") {
+  const std::string cage = R"json({"kgp": "experiment/1",
+    "world": {"size": [1000, 1000], "noise": {"motor": 0, "ir": 0, "light": 0},
+              "objects": [{"type": "brick", "pos": [100, 140], "size": [100, 20]},
+                          {"type": "brick", "pos": [100, 60], "size": [100, 20]},
+                          {"type": "brick", "pos": [140, 100], "size": [20, 100]},
+                          {"type": "brick", "pos": [60, 100], "size": [20, 100]}],
+              "robots": [{"pos": [100, 100]}]},
+    "task": {"source": "abs(m1) + abs(m2)"},
+    "evolution": {"population": 8, "generations": 2, "steps_per_eval": 10,
+                  "rescue": {"enabled": true, "steps": 50, "distance": 30}}})json";
+  for (bool enabled : {true, false}) {
+    exp::ExperimentDef def;
+    base::Diagnostics ds;
+    std::vector<std::string> settings;
+    if (!enabled) settings.push_back("evolution.rescue.enabled=false");
+    REQUIRE(exp::LoadExperiment(cage, "cage.json", ReadFromRepo, settings, &def, &ds));
+    std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
+    REQUIRE(run);
+    run->Start();
+    std::int64_t rescues = 0;
+    while (!run->Finished()) rescues += run->RunGeneration().rescues;
+    sim::Vec2 p = run->World().Robot(run->World().RobotAt(0)).pose.pos;
+    bool outside = p.x > 160 || p.y > 160;
+    INFO("rescue " << enabled << ": " << rescues << " rescues, robot at " << p.x << ", " << p.y);
+    CHECK((rescues > 0) == enabled);
+    CHECK(outside == enabled);
+  }
+}
