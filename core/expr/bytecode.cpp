@@ -37,6 +37,7 @@ const OpInfo kOpInfo[] = {
     {"ne", S::kBinary},
     {"min", S::kBinary},
     {"max", S::kBinary},
+    {"select", S::kSelect},
     {"jump", S::kJump},
     {"jump.false", S::kBranch},
     {"and.jump", S::kBranch},
@@ -47,6 +48,7 @@ const OpInfo kOpInfo[] = {
     {"unless.ge", S::kCompare},
     {"unless.eq", S::kCompare},
     {"unless.ne", S::kCompare},
+    {"nan.exit", S::kNanExit},
     {"return", S::kReturn},
 };
 static_assert(std::size(kOpInfo) == kOpCount, "ORDER OP: kOpInfo must list every opcode");

@@ -31,8 +31,8 @@ enum class OpCode : std::uint8_t {
   kIndex,         ///< r[d] = r[b + r[a]]: element r[a] of the array starting at b; NaN unless 0..7
   // Unary: r[d] = f(r[a]).
   kNeg,
-  kNot,           ///< 1 if r[a] == 0 else 0
-  kBool,          ///< 0 if r[a] == 0 else 1
+  kNot,           ///< 1 if r[a] == 0 else 0 (NaN stays NaN)
+  kBool,          ///< 0 if r[a] == 0 else 1 (NaN stays NaN)
   kAbs,
   kSqrt,
   kExp,
@@ -51,11 +51,14 @@ enum class OpCode : std::uint8_t {
   kNotEqual,
   kMin,
   kMax,
-  // Control; b is the target instruction. A NaN tested for truth makes the result NaN (vm.h).
-  kJump,          ///< go to b
-  kJumpIfFalse,   ///< go to b if r[a] == 0
-  kAndJump,       ///< if r[a] == 0: r[d] = 0, go to b
-  kOrJump,        ///< if r[a] != 0: r[d] = 1, go to b
+  kSelect,  ///< r[d] = r[a] != 0 ? r[d] : r[b], NaN if r[a] is: a branch-free if (r[d] holds the then-value)
+  // Control; b is the target instruction. A conditional jump has three ways out: taken, not
+  // taken (it then skips the next instruction) and NaN (it falls into the next instruction, a
+  // kNanExit that makes the whole if-expression NaN).
+  kJump,         ///< go to b
+  kJumpIfFalse,  ///< go to b if r[a] == 0
+  kAndJump,      ///< if r[a] is 0 or NaN: r[d] = r[a] (as 0 or NaN), go to b
+  kOrJump,       ///< if r[a] is nonzero: r[d] = 1 (NaN if r[a] is NaN), go to b
   // A comparison fused with the jump of an `if`; here d is the target: go to d unless
   // r[a] op r[b].
   kUnlessLess,
@@ -64,6 +67,7 @@ enum class OpCode : std::uint8_t {
   kUnlessGreaterEqual,
   kUnlessEqual,
   kUnlessNotEqual,
+  kNanExit,  ///< r[d] = NaN, go to b: where a conditional jump sends a NaN condition
   kReturn,        ///< the result is r[a]
 };
 inline constexpr int kOpCount = static_cast<int>(OpCode::kReturn) + 1;
@@ -77,9 +81,11 @@ enum class OpShape : std::uint8_t {
   kUnary,    ///< d <- f(a)
   kTest,     ///< d <- truth of a (kNot, kBool)
   kBinary,   ///< d <- a op b
+  kSelect,   ///< tests a; d <- d or b
   kJump,     ///< -> b
   kBranch,   ///< tests a; may set d; -> b
   kCompare,  ///< compares a with b; -> d
+  kNanExit,  ///< d <- NaN; -> b
   kReturn,   ///< a
 };
 

@@ -44,7 +44,7 @@ int IndexOf(std::uint16_t r) { return r & kIndexMask; }
 class Compiler {
  public:
   Compiler(const Script& script, const CompileOptions& options, Reporter* reporter, detail::Chunk* chunk)
-      : script_(script), nodes_(script.nodes), fold_(options.foldConstants), reporter_(reporter), chunk_(chunk) {}
+      : script_(script), nodes_(script.nodes), options_(options), reporter_(reporter), chunk_(chunk) {}
 
   bool Run(std::vector<double>* defaults);
 
@@ -69,6 +69,8 @@ class Compiler {
   std::uint16_t EmitChain(int id, int target);
   std::uint16_t EmitTail(int id, std::uint16_t left, int leftNode, int target);
   std::uint16_t EmitIf(const Node& n, int target);
+  bool WantsSelect(const Node& n) const;
+  std::uint16_t EmitSelect(const Node& n, int target);
   int EmitCondition(int id);
   std::uint16_t EmitUnary(const Node& n, OpCode op, int operand, int target);
   void EmitOp(OpCode op, std::uint16_t d, std::uint16_t a, std::uint16_t b, const Node& at, int nodeA = kNoNode,
@@ -79,12 +81,12 @@ class Compiler {
   std::uint16_t Destination(int target);
   void Release(std::uint16_t reg);
   bool Relocate();
-  bool Folded(int id) const { return fold_ && constant_[id]; }
+  bool Folded(int id) const { return options_.foldConstants && constant_[id]; }
   void Error(const Node& at, const std::string& message) { reporter_->Error(at.line, at.column, message); }
 
   const Script& script_;
   const std::vector<Node>& nodes_;
-  bool fold_;
+  CompileOptions options_;
   Reporter* reporter_;
   detail::Chunk* chunk_;
   std::vector<char> constant_;              // per node: its value is known at compile time
@@ -331,13 +333,49 @@ std::uint16_t Compiler::EmitTail(int id, std::uint16_t left, int leftNode, int t
 
 std::uint16_t Compiler::EmitIf(const Node& n, int target) {
   if (Folded(n.a)) return Emit(value_[n.a] != 0 ? n.b : n.c, target);
+  if (WantsSelect(n)) return EmitSelect(n, target);
   std::uint16_t d = Destination(target);
   int toElse = EmitCondition(n.a);
+  int nanToEnd = EmitJump(OpCode::kNanExit, d, 0, n, n.a);  // a NaN condition makes the if NaN
   EmitInto(n.b, d);
   int toEnd = EmitJump(OpCode::kJump, 0, 0, n);
   PatchJump(toElse);
   EmitInto(n.c, d);
+  PatchJump(nanToEnd);
   PatchJump(toEnd);
+  return d;
+}
+
+// A small if costs less computed both ways with one branch kept (kSelect) than a jump the
+// processor mispredicts when the condition follows unpredictable inputs. NaN contagion makes
+// the two equal in value: the branch not kept is never seen. Calls to exp and log are too
+// dear to compute for nothing.
+bool Compiler::WantsSelect(const Node& n) const {
+  constexpr int kMaxBranchNodes = 12;  // in both branches together; a folded constant is one
+  if (!options_.selects) return false;
+  int size = 0;
+  std::vector<int> pending = {n.b, n.c};
+  while (!pending.empty() && size <= kMaxBranchNodes) {
+    const Node& m = nodes_[pending.back()];
+    bool folded = Folded(pending.back());
+    pending.pop_back();
+    ++size;
+    if (folded) continue;
+    if (m.kind == NodeKind::kUnary && (m.op == OpCode::kExp || m.op == OpCode::kLog)) return false;
+    for (int child : {m.a, m.b, m.c})
+      if (child != kNoNode) pending.push_back(child);
+  }
+  return size <= kMaxBranchNodes;
+}
+
+std::uint16_t Compiler::EmitSelect(const Node& n, int target) {
+  std::uint16_t d = Destination(target);
+  EmitInto(n.b, d);
+  std::uint16_t otherwise = Emit(n.c);
+  std::uint16_t condition = Emit(n.a);
+  Release(condition);
+  Release(otherwise);
+  EmitOp(OpCode::kSelect, d, condition, otherwise, n, n.a, n.c);
   return d;
 }
 
@@ -411,7 +449,7 @@ void Compiler::Release(std::uint16_t reg) {
 bool Compiler::Relocate() {
   int base[4] = {0, chunk_->FirstConstantRegister(), chunk_->FirstLocalRegister(), chunk_->FirstTempRegister()};
   chunk_->frameSize = base[3] + maxTemps_;
-  KGP_ASSERT(chunk_->code.size() <= 0xffffu);  // at most 4 instructions per node
+  KGP_ASSERT(chunk_->code.size() <= 0xffffu);  // at most 5 instructions per node
   if (chunk_->frameSize > kFrameCapacity) {
     reporter_->Error(0, 0,
                      "the script is too large to evaluate: it needs " + std::to_string(chunk_->frameSize) +
@@ -423,11 +461,13 @@ bool Compiler::Relocate() {
     switch (GetOpInfo(ins.op).shape) {
       case OpShape::kJump: break;
       case OpShape::kReturn: map(ins.a); break;
+      case OpShape::kNanExit: map(ins.d); break;
       case OpShape::kCompare:
         map(ins.a);
         map(ins.b);
         break;
       case OpShape::kBinary:
+      case OpShape::kSelect:
       case OpShape::kIndex:
         map(ins.d);
         map(ins.a);

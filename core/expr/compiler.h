@@ -16,9 +16,10 @@
 
 namespace kgp::expr {
 
+/// Optimisations; tests turn them off to check that they change no result.
 struct CompileOptions {
-  /// Off only in tests, to check that folding changes no result.
-  bool foldConstants = true;
+  bool foldConstants = true;  ///< compute constant sub-expressions when compiling
+  bool selects = true;        ///< compile small if-expressions without a jump (kSelect)
 };
 
 /// Compiles a parsed script into `chunk`, and the params' default values into `defaults`

@@ -30,8 +30,10 @@ std::string Operands(const detail::Chunk& chunk, const std::vector<ParamInfo>& p
     case OpShape::kIndex: return reg(ins.d) + ", " + ArrayName(ins.b) + "[" + reg(ins.a) + "]";
     case OpShape::kBinary: return reg(ins.d) + ", " + reg(ins.a) + ", " + reg(ins.b);
     case OpShape::kJump: return target;
+    case OpShape::kNanExit: return reg(ins.d) + " " + target;
     case OpShape::kBranch: return (ins.op == OpCode::kJumpIfFalse ? "" : reg(ins.d) + ", ") + reg(ins.a) + " " + target;
     case OpShape::kCompare: return reg(ins.a) + ", " + reg(ins.b) + " -> " + std::to_string(ins.d);
+    case OpShape::kSelect: return reg(ins.d) + ", " + reg(ins.a) + " ? " + reg(ins.d) + " : " + reg(ins.b);
     case OpShape::kReturn: return reg(ins.a);
     default: return reg(ins.d) + ", " + reg(ins.a);
   }

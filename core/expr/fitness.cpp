@@ -129,8 +129,7 @@ base::Diagnostic Program::ExplainNonFinite(const FitnessInputs& in) const {
   d.severity = base::Severity::kWarning;
   d.line = at.line;
   d.column = at.column;
-  d.message =
-      "fitness is " + FormatNumber(result) + ": " + (origin.viaCondition ? "a condition was NaN, from " : "") + why;
+  d.message = "fitness is " + FormatNumber(result) + ": " + why;
   return d;
 }
 

@@ -33,27 +33,38 @@ inline double Reduce(const double* array) {
   return best;
 }
 
-// Truth of a condition; a NaN is false and marks the run as poisoned.
-inline bool Truth(double x, bool* poisoned) {
-  if (x == 0) return false;
-  if (x != x) {
-    *poisoned = true;
-    return false;
+// `condition ? then : otherwise` computed with bit masks, so an unpredictable condition costs
+// no mispredicted branch.
+inline double Pick(bool condition, double then, double otherwise) {
+  std::uint64_t a, b;
+  std::memcpy(&a, &then, sizeof a);
+  std::memcpy(&b, &otherwise, sizeof b);
+  std::uint64_t mask = 0 - static_cast<std::uint64_t>(condition);
+  std::uint64_t bits = (a & mask) | (b & ~mask);
+  double out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+
+// 1 if x is nonzero, 0 if it is zero, NaN if it is NaN.
+inline double Truth(double x) { return Pick(x == x, x != 0 ? 1.0 : 0.0, x); }
+
+// A conditional jump's three ways out: to `target` when the condition fails, into the next
+// instruction (its kNanExit) when it is NaN, past that instruction when it holds.
+inline const Instruction* Branch(bool holds, bool nan, const Instruction* ip, const Instruction* target) {
+  if (holds) return ip + 1;
+  return nan ? ip : target;
+}
+
+// Params and constants are copied into the frame with one 8-byte store per register: the
+// compiler would otherwise turn the loop into a memcpy call, whose wide stores the first
+// 8-byte reads cannot forward from (a measured 30% of wall_following's time). The
+// compiler-only fence keeps the loop as written, on every target.
+inline void Copy(double* to, const double* from, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    to[i] = from[i];
+    std::atomic_signal_fence(std::memory_order_seq_cst);
   }
-  return true;
-}
-
-// Truth as a value, 1 or 0, without a branch on the value itself; NaN poisons.
-inline double TruthValue(double x, bool* poisoned) {
-  if (x != x) *poisoned = true;
-  return x != 0 && x == x ? 1.0 : 0.0;
-}
-
-// The jump of a fused comparison: taken unless the comparison holds; NaN operands poison.
-inline bool Fails(bool holds, double a, double b, bool* poisoned) {
-  if (holds) return false;
-  if (ops::Unordered(a, b)) *poisoned = true;
-  return true;
 }
 
 // Follows non-finite values back to where they arose. Every register carries an origin: the
@@ -67,7 +78,7 @@ class Tracer {
 
   void Before(int pc, const Instruction& ins, const double* r);
   void After(const Instruction& ins, const double* r);
-  void Finish(double result, bool poisoned, NonFiniteOrigin* out) const;
+  void Finish(double result, NonFiniteOrigin* out) const;
 
  private:
   int Operand(std::uint16_t reg, bool isB, const double* r);
@@ -75,11 +86,11 @@ class Tracer {
 
   std::vector<NonFiniteOrigin> records_;
   int origin_[kFrameCapacity];
-  int poisonOrigin_ = -1;
   // The instruction being executed: its index, operand values and their origins.
   int pc_ = 0;
   double left_ = 0, right_ = 0;
   int leftOrigin_ = -1, rightOrigin_ = -1;
+  int nanConditionOrigin_ = -1;  // of the NaN a conditional jump sent to its kNanExit
 };
 
 // The origin of operand `reg`; a non-finite input gets one the first time it is read.
@@ -91,28 +102,44 @@ int Tracer::Operand(std::uint16_t reg, bool isB, const double* r) {
 void Tracer::Before(int pc, const Instruction& ins, const double* r) {
   pc_ = pc;
   leftOrigin_ = rightOrigin_ = -1;
-  OpShape shape = GetOpInfo(ins.op).shape;
-  bool twoOperands = shape == OpShape::kBinary || shape == OpShape::kCompare;
-  if (twoOperands) {
-    left_ = r[ins.a];
-    right_ = r[ins.b];
-    leftOrigin_ = Operand(ins.a, false, r);
-    rightOrigin_ = Operand(ins.b, true, r);
-  } else if (shape != OpShape::kReduce && shape != OpShape::kJump) {  // one operand, in a
-    right_ = r[ins.a];
-    rightOrigin_ = Operand(ins.a, false, r);
+  switch (GetOpInfo(ins.op).shape) {
+    case OpShape::kBinary:
+    case OpShape::kCompare:
+      left_ = r[ins.a];
+      right_ = r[ins.b];
+      leftOrigin_ = Operand(ins.a, false, r);
+      rightOrigin_ = Operand(ins.b, true, r);
+      break;
+    case OpShape::kSelect: {  // the operand that decides the result: the NaN condition, or the value kept
+      double condition = r[ins.a];
+      bool kept = condition != condition || condition != 0;
+      int conditionOrigin = Operand(ins.a, false, r);
+      right_ = condition != condition ? condition : kept ? r[ins.d] : r[ins.b];
+      rightOrigin_ = condition != condition ? conditionOrigin : kept ? origin_[ins.d] : Operand(ins.b, true, r);
+      break;
+    }
+    case OpShape::kReduce:
+    case OpShape::kJump:
+    case OpShape::kNanExit: break;
+    default:  // one operand, in a
+      right_ = r[ins.a];
+      rightOrigin_ = Operand(ins.a, false, r);
+      break;
   }
-  // A NaN tested for truth poisons the run: remember where the first such NaN came from.
-  bool tests = shape == OpShape::kTest || shape == OpShape::kBranch || shape == OpShape::kCompare;
-  bool nan = twoOperands ? ops::Unordered(left_, right_) : right_ != right_;
-  if (tests && nan && poisonOrigin_ < 0) poisonOrigin_ = twoOperands && left_ != left_ ? leftOrigin_ : rightOrigin_;
+  OpShape shape = GetOpInfo(ins.op).shape;
+  if (shape == OpShape::kCompare || ins.op == OpCode::kJumpIfFalse) {
+    bool leftNaN = shape == OpShape::kCompare && left_ != left_;
+    nanConditionOrigin_ = leftNaN ? leftOrigin_ : rightOrigin_;
+  }
 }
 
 void Tracer::After(const Instruction& ins, const double* r) {
   switch (GetOpInfo(ins.op).shape) {
-    case OpShape::kMove: origin_[ins.d] = rightOrigin_; return;
-    case OpShape::kBranch:  // and/or set d to 0 or 1 (or kBool will); kJumpIfFalse has no d
-      if (ins.op != OpCode::kJumpIfFalse) origin_[ins.d] = -1;
+    case OpShape::kMove:
+    case OpShape::kSelect: origin_[ins.d] = rightOrigin_; return;
+    case OpShape::kNanExit: origin_[ins.d] = nanConditionOrigin_; return;
+    case OpShape::kBranch:  // and/or set d to 0, 1 or NaN when they jump (else kBool will)
+      if (ins.op != OpCode::kJumpIfFalse) origin_[ins.d] = right_ != right_ ? rightOrigin_ : -1;
       return;
     case OpShape::kJump:
     case OpShape::kCompare:
@@ -139,28 +166,15 @@ int Tracer::NewRecord(double value, int input, bool inputIsB) {
   return static_cast<int>(records_.size()) - 1;
 }
 
-void Tracer::Finish(double result, bool poisoned, NonFiniteOrigin* out) const {
+void Tracer::Finish(double result, NonFiniteOrigin* out) const {
   *out = NonFiniteOrigin{};
-  if (std::isfinite(result) && !poisoned) return;
-  int origin = std::isfinite(result) ? poisonOrigin_ : rightOrigin_;  // rightOrigin_: the return's operand
-  if (origin < 0) {  // not expected; point at the return rather than nowhere
+  if (std::isfinite(result)) return;
+  if (rightOrigin_ < 0) {  // not expected; point at the return rather than nowhere
     out->instruction = pc_;
-    out->value = poisoned ? ops::kNaN : result;
+    out->value = result;
     return;
   }
-  *out = records_[static_cast<std::size_t>(origin)];
-  out->viaCondition = std::isfinite(result);
-}
-
-// Params and constants are copied into the frame with one 8-byte store per register: the
-// compiler would otherwise turn the loop into a memcpy call, whose wide stores the first
-// 8-byte reads cannot forward from (a measured 30% of wall_following's time). The
-// compiler-only fence keeps the loop as written, on every target.
-inline void Copy(double* to, const double* from, std::size_t count) {
-  for (std::size_t i = 0; i < count; ++i) {
-    to[i] = from[i];
-    std::atomic_signal_fence(std::memory_order_seq_cst);
-  }
+  *out = records_[static_cast<std::size_t>(rightOrigin_)];  // rightOrigin_: the return's operand
 }
 
 // One loop for both modes; with kTraced false the tracer calls compile away.
@@ -172,75 +186,67 @@ double Execute(const detail::Chunk& chunk, const double* params, const FitnessIn
   Copy(r + kFirstParamRegister, params, static_cast<std::size_t>(chunk.paramCount));
   Copy(r + chunk.FirstConstantRegister(), chunk.constants.data(), chunk.constants.size());
   const Instruction* const code = chunk.code.data();
-  bool poisoned = false;
-  static_assert(kOpCount == 37, "ORDER OP: the switch below handles every opcode");
+  static_assert(kOpCount == 39, "ORDER OP: the switch below handles every opcode");
   for (const Instruction* ip = code;;) {
     const Instruction& ins = *ip++;
     if constexpr (kTraced) tracer->Before(static_cast<int>(ip - 1 - code), ins, r);
+    const double a = r[ins.a];  // every instruction's a names a register (0 when unused)
+    auto unless = [&](bool holds) { return Branch(holds, ops::Unordered(a, r[ins.b]), ip, code + ins.d); };
     switch (ins.op) {  // ORDER OP
-      case OpCode::kMove: r[ins.d] = r[ins.a]; break;
+      case OpCode::kMove: r[ins.d] = a; break;
       case OpCode::kSum: r[ins.d] = SumOf(r + ins.a); break;
       case OpCode::kMean: r[ins.d] = SumOf(r + ins.a) / kArrayLength; break;
       case OpCode::kMinOf: r[ins.d] = Reduce<ops::Min>(r + ins.a); break;
       case OpCode::kMaxOf: r[ins.d] = Reduce<ops::Max>(r + ins.a); break;
-      case OpCode::kIndex: r[ins.d] = LoadIndexed(r + ins.b, r[ins.a]); break;
-      case OpCode::kNeg: r[ins.d] = -r[ins.a]; break;
-      case OpCode::kNot: r[ins.d] = TruthValue(r[ins.a], &poisoned) == 0 ? 1.0 : 0.0; break;
-      case OpCode::kBool: r[ins.d] = TruthValue(r[ins.a], &poisoned); break;
-      case OpCode::kAbs: r[ins.d] = std::fabs(r[ins.a]); break;
-      case OpCode::kSqrt: r[ins.d] = std::sqrt(r[ins.a]); break;
-      case OpCode::kExp: r[ins.d] = base::Exp(r[ins.a]); break;
-      case OpCode::kLog: r[ins.d] = base::Log(r[ins.a]); break;
-      case OpCode::kAdd: r[ins.d] = r[ins.a] + r[ins.b]; break;
-      case OpCode::kSub: r[ins.d] = r[ins.a] - r[ins.b]; break;
-      case OpCode::kMul: r[ins.d] = r[ins.a] * r[ins.b]; break;
-      case OpCode::kDiv: r[ins.d] = r[ins.a] / r[ins.b]; break;
-      case OpCode::kMod: r[ins.d] = ops::Mod(r[ins.a], r[ins.b]); break;
-      case OpCode::kLess: r[ins.d] = ops::Less(r[ins.a], r[ins.b]); break;
-      case OpCode::kLessEqual: r[ins.d] = ops::LessEqual(r[ins.a], r[ins.b]); break;
-      case OpCode::kGreater: r[ins.d] = ops::Less(r[ins.b], r[ins.a]); break;
-      case OpCode::kGreaterEqual: r[ins.d] = ops::LessEqual(r[ins.b], r[ins.a]); break;
-      case OpCode::kEqual: r[ins.d] = ops::Equal(r[ins.a], r[ins.b]); break;
-      case OpCode::kNotEqual: r[ins.d] = ops::NotEqual(r[ins.a], r[ins.b]); break;
-      case OpCode::kMin: r[ins.d] = ops::Min(r[ins.a], r[ins.b]); break;
-      case OpCode::kMax: r[ins.d] = ops::Max(r[ins.a], r[ins.b]); break;
+      case OpCode::kIndex: r[ins.d] = LoadIndexed(r + ins.b, a); break;
+      case OpCode::kNeg: r[ins.d] = -a; break;
+      case OpCode::kNot: r[ins.d] = Pick(a == a, a == 0 ? 1.0 : 0.0, a); break;
+      case OpCode::kBool: r[ins.d] = Truth(a); break;
+      case OpCode::kAbs: r[ins.d] = std::fabs(a); break;
+      case OpCode::kSqrt: r[ins.d] = std::sqrt(a); break;
+      case OpCode::kExp: r[ins.d] = base::Exp(a); break;
+      case OpCode::kLog: r[ins.d] = base::Log(a); break;
+      case OpCode::kAdd: r[ins.d] = a + r[ins.b]; break;
+      case OpCode::kSub: r[ins.d] = a - r[ins.b]; break;
+      case OpCode::kMul: r[ins.d] = a * r[ins.b]; break;
+      case OpCode::kDiv: r[ins.d] = a / r[ins.b]; break;
+      case OpCode::kMod: r[ins.d] = ops::Mod(a, r[ins.b]); break;
+      case OpCode::kLess: r[ins.d] = ops::Less(a, r[ins.b]); break;
+      case OpCode::kLessEqual: r[ins.d] = ops::LessEqual(a, r[ins.b]); break;
+      case OpCode::kGreater: r[ins.d] = ops::Less(r[ins.b], a); break;
+      case OpCode::kGreaterEqual: r[ins.d] = ops::LessEqual(r[ins.b], a); break;
+      case OpCode::kEqual: r[ins.d] = ops::Equal(a, r[ins.b]); break;
+      case OpCode::kNotEqual: r[ins.d] = ops::NotEqual(a, r[ins.b]); break;
+      case OpCode::kMin: r[ins.d] = ops::Min(a, r[ins.b]); break;
+      case OpCode::kMax: r[ins.d] = ops::Max(a, r[ins.b]); break;
+      case OpCode::kSelect: r[ins.d] = Pick(a == a, Pick(a != 0, r[ins.d], r[ins.b]), a); break;
       case OpCode::kJump: ip = code + ins.b; break;
-      case OpCode::kJumpIfFalse:
-        if (!Truth(r[ins.a], &poisoned)) ip = code + ins.b;
-        break;
+      case OpCode::kJumpIfFalse: ip = Branch(a != 0 && a == a, a != a, ip, code + ins.b); break;
       case OpCode::kAndJump:
-        if (!Truth(r[ins.a], &poisoned)) {
-          r[ins.d] = 0;
+        if (a == 0 || a != a) {
+          r[ins.d] = a + 0.0;  // 0 (never -0) or NaN
           ip = code + ins.b;
         }
         break;
       case OpCode::kOrJump:
-        if (Truth(r[ins.a], &poisoned)) {
-          r[ins.d] = 1;
+        if (a != 0) {
+          r[ins.d] = Truth(a);
           ip = code + ins.b;
         }
         break;
-      case OpCode::kUnlessLess:
-        if (Fails(r[ins.a] < r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
-        break;
-      case OpCode::kUnlessLessEqual:
-        if (Fails(r[ins.a] <= r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
-        break;
-      case OpCode::kUnlessGreater:
-        if (Fails(r[ins.a] > r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
-        break;
-      case OpCode::kUnlessGreaterEqual:
-        if (Fails(r[ins.a] >= r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
-        break;
-      case OpCode::kUnlessEqual:
-        if (Fails(r[ins.a] == r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
-        break;
-      case OpCode::kUnlessNotEqual:  // not `!=`, which holds for NaN
-        if (Fails(r[ins.a] < r[ins.b] || r[ins.a] > r[ins.b], r[ins.a], r[ins.b], &poisoned)) ip = code + ins.d;
+      case OpCode::kUnlessLess: ip = unless(a < r[ins.b]); break;
+      case OpCode::kUnlessLessEqual: ip = unless(a <= r[ins.b]); break;
+      case OpCode::kUnlessGreater: ip = unless(a > r[ins.b]); break;
+      case OpCode::kUnlessGreaterEqual: ip = unless(a >= r[ins.b]); break;
+      case OpCode::kUnlessEqual: ip = unless(a == r[ins.b]); break;
+      case OpCode::kUnlessNotEqual: ip = unless(a < r[ins.b] || a > r[ins.b]); break;  // not `!=`: NaN != NaN
+      case OpCode::kNanExit:
+        r[ins.d] = ops::kNaN;
+        ip = code + ins.b;
         break;
       case OpCode::kReturn:
-        if constexpr (kTraced) tracer->Finish(r[ins.a], poisoned, origin);
-        return poisoned ? ops::kNaN : r[ins.a];
+        if constexpr (kTraced) tracer->Finish(a, origin);
+        return a;
     }
     if constexpr (kTraced) tracer->After(ins, r);
   }

@@ -2,8 +2,10 @@
 // frame is a fixed array on the C stack, so evaluation never allocates, and forward-only
 // jumps mean it always ends.
 //
-// NaN semantics: every operation propagates NaN (ops.h). A NaN tested for truth (by if, and,
-// or, not) cannot pick a branch honestly, so it marks the run and the result becomes NaN.
+// NaN semantics: NaN is contagious. Every operation given a NaN gives NaN (ops.h), and so does
+// every test of one: a NaN condition makes its if-expression NaN, and `and`, `or`, `not` of a
+// NaN are NaN. Only values that are not used (a branch not taken, the side of `and`/`or` that
+// is skipped) cannot make the result NaN.
 #ifndef KGP_EXPR_VM_H
 #define KGP_EXPR_VM_H
 
@@ -22,7 +24,6 @@ struct NonFiniteOrigin {
   bool inputIsB = false;       ///< that input was the instruction's b operand (else its a)
   double left = 0, right = 0;  ///< the instruction's operands (right alone for unary operations)
   double value = 0;            ///< the non-finite value
-  bool viaCondition = false;   ///< it reached the result by being tested for truth
 };
 
 /// Run, also tracking where non-finite values come from. Same result as Run, bit for bit;

@@ -202,14 +202,14 @@ std::string Run(const Case& c) {
   if (!Same(result, value->value))
     report +=
         "  value " + kgp::expr::FormatNumber(result) + ", expected " + kgp::expr::FormatNumber(value->value) + "\n";
-  // The same value with folding off (folding must not change results) and in the tracing VM.
+  // The same value without the optimisations (they must not change results).
   kgp::expr::Program plain;
   Diagnostics ignored;
-  kgp::expr::CompileOptions noFolding;
-  noFolding.foldConstants = false;
-  if (!kgp::expr::CompileSource(c.source, c.overrides, noFolding, &plain, &ignored) ||
+  kgp::expr::CompileOptions none;
+  none.foldConstants = none.selects = false;
+  if (!kgp::expr::CompileSource(c.source, c.overrides, none, &plain, &ignored) ||
       !Same(plain.Evaluate(c.inputs), result))
-    report += "  unfolded program differs\n";
+    report += "  the unoptimised program differs\n";
   bool finite = std::isfinite(result);
   if (finite != (program.ExplainNonFinite(c.inputs).line == 0)) report += "  the non-finite explanation disagrees\n";
   return report;

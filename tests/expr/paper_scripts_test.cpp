@@ -104,7 +104,7 @@ TEST_CASE("expr: the paper scripts report a non-finite input with its location",
   kgp::expr::NonFiniteReport report;
   CHECK(kgp::expr::EvaluateFitness(p, in, &report) == kgp::expr::kWorstFitness);
   CHECK(report.count == 1);
-  CHECK(report.first.message == "fitness is nan: a condition was NaN, from input 's0' is nan");
+  CHECK(report.first.message == "fitness is nan: input 's0' is nan");
   CHECK(report.first.line == 16);  // let left = a0 * s0 + ...
   CHECK(report.first.column == 17);
 }

@@ -227,15 +227,18 @@ TEST_CASE("expr: non-finite explanations find the operation that caused it", "[e
       {"min(1 / s0, 5) + 1", zero, 0, 0, ""},  // finite: nothing to explain
       {"let a = s3 * 2;\na + 1", nanS3, 1, 9, "fitness is nan: input 's3' is nan"},
       {"s3", nanS3, 1, 1, "fitness is nan: input 's3' is nan"},
-      {"if sqrt(m1) > 1 then 1 else 2", negative, 1, 4,
-       "fitness is nan: a condition was NaN, from square root of a negative number: sqrt(-1)"},
+      // A NaN condition makes the if NaN; the report points at where the NaN began.
+      {"if sqrt(m1) > 1 then 1 else 2", negative, 1, 4, "fitness is nan: square root of a negative number: sqrt(-1)"},
+      {"if m1 > 0 then 1 else if sqrt(m1) > 1 then exp(2) else 3", negative, 1, 26,
+       "fitness is nan: square root of a negative number: sqrt(-1)"},
       {"log(m1) * 2", zero, 1, 1, "fitness is -inf: logarithm of zero: log(0)"},
       {"exp(700 - m1 * 100)", negative, 1, 1, "fitness is inf: overflow: exp(800)"},
       {"(m1 - 1e308) * 10", negative, 1, 14, "fitness is -inf: overflow: -1e+308 * 10"},
       {"s[m1 + 9]", negative, 1, 1, "fitness is nan: no element 8 in 's' (its indices are the integers 0 to 7)"},
       {"l[s3]", nanS3, 1, 3, "fitness is nan: input 's3' is nan"},
       {"m2 % (m1 + 1)", negative, 1, 4, "fitness is nan: remainder of a division by zero: -4 % 0"},
-      {"not s3", nanS3, 1, 5, "fitness is nan: a condition was NaN, from input 's3' is nan"},
+      {"not s3", nanS3, 1, 5, "fitness is nan: input 's3' is nan"},
+      {"s3 > 1 and 1", nanS3, 1, 1, "fitness is nan: input 's3' is nan"},
       {"sum(s) - 1", nanS3, 1, 1, "fitness is nan: sum(s) is nan (an element is not finite, or the sum overflows)"},
   };
   for (const Example& e : examples) {
@@ -249,18 +252,46 @@ TEST_CASE("expr: non-finite explanations find the operation that caused it", "[e
 }
 
 TEST_CASE("expr: disassembly shows registers by name and the source positions", "[expr]") {
-  Program p = MustCompile("param k = 2;\nlet a = abs(m1);\nif a > 3 then k * a else s[m2]");
-  CHECK(p.Disassemble() ==
-        "; 6 instructions; registers: 23 inputs, 1 param, 1 constant, 1 let, 1 temporary\n"
+  // A small if whose branches test nothing becomes a select; a larger one jumps, its
+  // comparison fused with the jump.
+  Program small = MustCompile("param k = 2;\nlet a = abs(m1);\nif a > 3 then k * a else s[m2]");
+  CHECK(small.Disassemble() ==
+        "; 6 instructions; registers: 23 inputs, 1 param, 1 constant, 1 let, 3 temporaries\n"
         "; param k = 2 (default 2)\n"
         "    0  2:9     abs         a, m1\n"
-        "    1  3:6     unless.gt   a, 3 -> 4\n"
-        "    2  3:17    mul         t0, k, a\n"
-        "    3  3:1     jump        -> 5\n"
-        "    4  3:26    index       t0, s[m2]\n"
+        "    1  3:17    mul         t0, k, a\n"
+        "    2  3:26    index       t1, s[m2]\n"
+        "    3  3:6     gt          t2, a, 3\n"
+        "    4  3:1     select      t0, t2 ? t0 : t1\n"
         "    5  3:1     return      t0\n");
-  p.SetParam("k", 0.5);
-  CHECK(p.Disassemble().find("; param k = 0.5 (default 2)") != std::string::npos);
+  FitnessInputs in;
+  in.m1 = -5;
+  CHECK(small.Evaluate(in) == 10);
+  in.m1 = NAN;  // a NaN condition makes the if NaN
+  CHECK(std::isnan(small.Evaluate(in)));
+
+  Program jumps = MustCompile("param k = 2;\nlet a = abs(m1);\nif a > 3 then exp(k) * a else s[m2]");
+  CHECK(jumps.Disassemble() ==
+        "; 8 instructions; registers: 23 inputs, 1 param, 1 constant, 1 let, 2 temporaries\n"
+        "; param k = 2 (default 2)\n"
+        "    0  2:9     abs         a, m1\n"
+        "    1  3:6     unless.gt   a, 3 -> 6\n"
+        "    2  3:1     nan.exit    t0 -> 7\n"
+        "    3  3:15    exp         t1, k\n"
+        "    4  3:22    mul         t0, t1, a\n"
+        "    5  3:1     jump        -> 7\n"
+        "    6  3:31    index       t0, s[m2]\n"
+        "    7  3:1     return      t0\n");
+  jumps.SetParam("k", 0.5);
+  CHECK(jumps.Disassemble().find("; param k = 0.5 (default 2)") != std::string::npos);
+  in.m1 = 1;
+  in.m2 = 3;
+  in.s[3] = 40;
+  CHECK(jumps.Evaluate(in) == 40);
+  in.m2 = -1;
+  CHECK(std::isnan(jumps.Evaluate(in)));
+  in.m1 = NAN;
+  CHECK(std::isnan(jumps.Evaluate(in)));
 }
 
 TEST_CASE("expr: folding leaves no work for constants", "[expr]") {

@@ -2,7 +2,8 @@
 // disassemble what compiles. Besides crashes, hangs and sanitizer reports it catches broken
 // invariants (each traps):
 //   - a failed compile always says why (an error diagnostic);
-//   - folding changes no result: the program compiled without folding agrees bit for bit;
+//   - the optimisations change no result: the program compiled without constant folding and
+//     without selects agrees bit for bit;
 //   - the tracing VM (ExplainNonFinite) agrees with the fast one about finiteness;
 //   - evaluation is deterministic.
 // Built by the optional fitness_fuzz target (clang, -DKGP_BUILD_FUZZERS=ON); the normal build
@@ -45,13 +46,13 @@ FitnessInputs Sample(int which) {
   return in;
 }
 
-void Exercise(const Program& program, const Program& unfolded) {
+void Exercise(const Program& program, const Program& plain) {
   kgp::expr::NonFiniteReport report;
   for (int which = 0; which < 8; ++which) {
     FitnessInputs in = Sample(which);
     double value = program.Evaluate(in);
     Require(Same(value, program.Evaluate(in)));
-    Require(Same(value, unfolded.Evaluate(in)));
+    Require(Same(value, plain.Evaluate(in)));
     Require(program.ExplainNonFinite(in).message.empty() == std::isfinite(value));
     double fitness = kgp::expr::EvaluateFitness(program, in, &report);
     Require(std::isfinite(fitness));
@@ -63,28 +64,28 @@ void Exercise(const Program& program, const Program& unfolded) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view source(reinterpret_cast<const char*>(data), size);
-  Program program, unfolded;
-  kgp::base::Diagnostics diags, unfoldedDiags;
+  Program program, plain;
+  kgp::base::Diagnostics diags, plainDiags;
   bool ok = kgp::expr::Compile(source, {}, &program, &diags);
-  kgp::expr::CompileOptions noFolding;
-  noFolding.foldConstants = false;
-  bool unfoldedOk = kgp::expr::CompileSource(source, {}, noFolding, &unfolded, &unfoldedDiags);
-  Require(ok == unfoldedOk);
+  kgp::expr::CompileOptions none;
+  none.foldConstants = none.selects = false;
+  bool plainOk = kgp::expr::CompileSource(source, {}, none, &plain, &plainDiags);
+  Require(ok == plainOk);
   Require(ok != kgp::base::HasErrors(diags));
   if (!ok) return 0;
-  Exercise(program, unfolded);
+  Exercise(program, plain);
   // Params changed at run time, and the same through compile-time overrides.
   std::map<std::string, double> overrides;
   for (const kgp::expr::ParamInfo& p : program.Params()) {
     double value = p.defaultValue * -3 + 0.25;
     Require(program.SetParam(p.name, value) == std::isfinite(value));
-    Require(unfolded.SetParam(p.name, value) == std::isfinite(value));
+    Require(plain.SetParam(p.name, value) == std::isfinite(value));
     if (std::isfinite(value)) overrides[p.name] = value;
   }
-  Exercise(program, unfolded);
+  Exercise(program, plain);
   Program overridden;
   kgp::base::Diagnostics more;
   Require(kgp::expr::Compile(source, overrides, &overridden, &more));
-  Exercise(overridden, unfolded);
+  Exercise(overridden, plain);
   return 0;
 }
