@@ -1,7 +1,8 @@
 // Compiler: syntax tree -> bytecode. Folds constant sub-expressions with the VM's own
 // arithmetic (ops.h), so folding never changes a result; drops lets that cannot affect the
-// result; reports what only values reveal (a constant that is NaN or infinite, a constant
-// index out of range, a param default that is not constant); sizes the VM frame.
+// result; compiles small ifs without a jump (kSelect); reports what only values reveal (a
+// constant that is NaN or infinite, a constant index out of range, a param default that is
+// not constant); allocates registers and sizes the VM frame.
 #ifndef KGP_EXPR_COMPILER_H
 #define KGP_EXPR_COMPILER_H
 

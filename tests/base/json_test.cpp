@@ -60,7 +60,7 @@ TEST_CASE("ObjectReader checks types, ranges and unknown keys", "[base][json]") 
 }
 
 TEST_CASE("FormatDiagnostic shows the source line and a caret", "[base]") {
-  Diagnostic d{2, 5, "", "unknown name 'alpah' (did you mean 'alpha'?)"};
+  Diagnostic d = TextError(2, 5, "unknown name 'alpah' (did you mean 'alpha'?)");
   CHECK(FormatDiagnostic("task.fit", d, "let a = 1;\nb = alpah\n") ==
         "task.fit:2:5: unknown name 'alpah' (did you mean 'alpha'?)\n  b = alpah\n      ^");
   CHECK(JoinPath("/a", "b/c~") == "/a/b~1c~0");
