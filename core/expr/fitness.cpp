@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/base/names.h"
 #include "core/expr/bytecode.h"
 #include "core/expr/compiler.h"
 #include "core/expr/disassembler.h"
@@ -56,7 +57,7 @@ void ApplyOverrides(const std::map<std::string, double>& overrides, Reporter* re
   for (const auto& [name, value] : overrides) {
     auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
-      std::string guess = ClosestName(name, names);
+      std::string guess = base::ClosestName(name, names);
       std::string hint = !guess.empty()  ? " (did you mean '" + guess + "'?)"
                          : names.empty() ? " (the script declares no params)"
                                          : "";

@@ -121,9 +121,6 @@ double EvaluateFitness(const Program& program, const FitnessInputs& in, NonFinit
 /// The fewest digits that read back as exactly `v`, in plain notation for exponents -7 < e < 21:
 /// "14", "0.1", "-0.000125", "1e+21", "5e-324"; and "nan", "inf", "-inf".
 std::string FormatNumber(double v);
-/// The candidate closest to `name` by edit distance (at most 1 edit for names of 2 or 3
-/// characters, 2 for longer ones; none for one-letter names); empty if none is that close.
-std::string ClosestName(std::string_view name, const std::vector<std::string>& candidates);
 
 }  // namespace kgp::expr
 

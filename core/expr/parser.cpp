@@ -3,6 +3,7 @@
 #include <iterator>
 #include <map>
 
+#include "core/base/names.h"
 #include "core/expr/builtins.h"
 
 namespace kgp::expr {
@@ -389,7 +390,7 @@ void Parser::ReportUnknown(const Token& name) {
   if (later != declarations_.end() && later->second->offset > name.offset)
     return SemanticError(
         name, quoted + " is used before its definition at " + At(later->second->line, later->second->column));
-  std::string guess = ClosestName(text, VisibleNames());
+  std::string guess = base::ClosestName(text, VisibleNames());
   SemanticError(name, "unknown name " + quoted + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
 }
 
@@ -410,7 +411,7 @@ int Parser::Call(const Token& name) {
   if (FindBinding(Text(name)) || FindInput(Text(name)) >= 0 || FindArray(Text(name)) >= 0) {
     SemanticError(name, quoted + " is not a function");
   } else {
-    std::string guess = ClosestName(Text(name), FunctionNames());
+    std::string guess = base::ClosestName(Text(name), FunctionNames());
     SemanticError(name, "unknown function " + quoted + (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
   }
   return kNoNode;

@@ -1,6 +1,6 @@
 #include "core/gp/text_scanner.h"
 
-#include "core/expr/fitness.h"
+#include "core/base/names.h"
 
 namespace kgp::gp {
 namespace {
@@ -120,7 +120,7 @@ std::string SuggestName(std::string_view name, const std::vector<std::string>& c
     for (std::size_t i = 0; i < c.size() && same; ++i) same = lower(c[i]) == lower(name[i]);
     if (same) return c;
   }
-  return expr::ClosestName(name, candidates);
+  return base::ClosestName(name, candidates);
 }
 
 }  // namespace kgp::gp

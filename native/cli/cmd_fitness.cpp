@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/names.h"
 #include "core/expr/fitness.h"
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
@@ -119,7 +120,7 @@ bool Assign(const std::string& command, const Request& request, expr::Program* p
       return false;
     }
     if (inputs) known.insert(known.end(), expr::InputNames().begin(), expr::InputNames().end());
-    std::string guess = expr::ClosestName(name, known);
+    std::string guess = base::ClosestName(name, known);
     PrintError(command, "'" + name + "' is not " + (inputs ? "an input or " : "") + "a param of " + request.file +
                             (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
     return false;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/base/hash.h"
+#include "core/base/names.h"
 #include "core/base/rng.h"
 #include "core/expr/fitness.h"
 
@@ -344,7 +345,7 @@ TEST_CASE("expr: FormatNumber gives the shortest exact text", "[expr]") {
 }
 
 TEST_CASE("expr: ClosestName suggests a near miss or nothing", "[expr]") {
-  using kgp::expr::ClosestName;
+  using kgp::base::ClosestName;
   const std::vector<std::string> names = {"alpha", "beta", "m1", "m2", "s0", "speed", "If"};
   CHECK(ClosestName("alpah", names) == "alpha");  // a swap is one edit
   CHECK(ClosestName("alpa", names) == "alpha");
