@@ -34,9 +34,11 @@ Diagnostic TextError(int line, int column, std::string message) {
   return d;
 }
 
-bool HasErrors(const Diagnostics& diagnostics) {
-  for (const Diagnostic& d : diagnostics)
-    if (d.severity == Severity::kError) return true;
+bool HasErrors(const Diagnostics& diagnostics) { return HasErrorsSince(diagnostics, 0); }
+
+bool HasErrorsSince(const Diagnostics& diagnostics, std::size_t first) {
+  for (std::size_t i = first; i < diagnostics.size(); ++i)
+    if (diagnostics[i].severity == Severity::kError) return true;
   return false;
 }
 

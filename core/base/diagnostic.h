@@ -33,6 +33,8 @@ Diagnostic TextError(int line, int column, std::string message);
 
 /// True if any diagnostic is an error (warnings do not count).
 bool HasErrors(const Diagnostics& diagnostics);
+/// True if any diagnostic from index `first` on is an error (what one step of a load added).
+bool HasErrorsSince(const Diagnostics& diagnostics, std::size_t first);
 
 /// One diagnostic as "file:line:col: message" or "file: /path: message". With `source`
 /// given and a line known, the offending line and a caret under the column follow.

@@ -54,7 +54,7 @@ bool ParseController(std::string_view text, ControllerDef* out, base::Diagnostic
     r.Int("generation", &def.generation, 0);
     r.Number("fitness", &def.fitness);
   }
-  if (errors->size() != before && base::HasErrors(base::Diagnostics(errors->begin() + static_cast<std::ptrdiff_t>(before), errors->end())))
+  if (base::HasErrorsSince(*errors, before))
     return false;
   base::Diagnostics check;
   if (!MakeProgramController(def, 10, &check)) {

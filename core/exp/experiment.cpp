@@ -196,7 +196,7 @@ bool LoadExperiment(std::string_view text, const std::string& file, const FileRe
                     const std::vector<std::string>& settings, ExperimentDef* out, Diagnostics* errors,
                     base::UnknownKeys unknown) {
   const std::size_t before = errors->size();
-  auto failed = [&] { return base::HasErrors(Diagnostics(errors->begin() + static_cast<std::ptrdiff_t>(before), errors->end())); };
+  auto failed = [&] { return base::HasErrorsSince(*errors, before); };
   Json root;
   if (!base::ParseJson(text, &root, errors)) return false;
   for (const std::string& s : settings)

@@ -61,7 +61,9 @@ const RobotState& World::Robot(RobotId id) const {
   return *s;
 }
 
-static std::size_t FreeSlot(std::vector<RobotSlot>& slots) {
+// The first dead slot (its generation counter keeps old handles stale), or a new one.
+template <class Slot>
+static std::size_t FreeSlot(std::vector<Slot>& slots) {
   for (std::size_t i = 0; i < slots.size(); ++i)
     if (!slots[i].alive) return i;
   slots.emplace_back();
@@ -121,9 +123,7 @@ bool World::SetMotors(RobotId id, MotorCommand command) {
 
 ObjectId World::AddObject(const ObjectDef& def) {
   Impl& w = *impl_;
-  std::size_t index = 0;
-  while (index < w.objects.size() && w.objects[index].alive) ++index;
-  if (index == w.objects.size()) w.objects.emplace_back();
+  std::size_t index = FreeSlot(w.objects);
   ObjectSlot& o = w.objects[index];
   o.alive = true;
   o.def = def;
@@ -316,10 +316,11 @@ void World::Step() {
   const int substeps = def_.substeps < 1 ? 1 : def_.substeps;
   const double h = StepSeconds() / substeps;
   ApplyMotorNoise();
-  std::vector<Pose> before;
-  before.reserve(robotOrder_.size());
+  std::vector<Pose>& before = w.scratchPoses;
+  before.clear();
   for (RobotId id : robotOrder_) before.push_back(w.robots[id.index].state.pose);
-  std::vector<char> touched(w.robots.size(), 0);
+  std::vector<char>& touched = w.scratchTouched;
+  touched.assign(w.robots.size(), 0);
   if (PlanPhysics()) {
     // Box2D finds contacts only once bodies overlap, so near contacts it takes sub-steps short
     // enough that no robot moves more than kContactStepMm in one (penetration stays shallow).

@@ -139,9 +139,9 @@ bool WorldFromJson(const Json& json, const std::string& path, WorldDef* out, Dia
     ReadArray(r, "objects", [&](const Json& j, const std::string& p) { ReadObject(j, p, &w, ds, unknown); });
     ReadArray(r, "robots", [&](const Json& j, const std::string& p) { ReadRobot(j, p, &w, ds, unknown); });
   }
-  if (!base::HasErrors(Diagnostics(ds->begin() + static_cast<std::ptrdiff_t>(before), ds->end())))
+  if (!base::HasErrorsSince(*ds, before))
     CheckPlacement(w, path, ds);
-  if (base::HasErrors(Diagnostics(ds->begin() + static_cast<std::ptrdiff_t>(before), ds->end()))) return false;
+  if (base::HasErrorsSince(*ds, before)) return false;
   *out = std::move(w);
   return true;
 }

@@ -97,6 +97,8 @@ struct World::Impl {
   // Scratch space reused every step (no allocation in the steady state).
   mutable std::vector<int> scratchSlots;
   mutable std::vector<Solid> scratchSolids;
+  std::vector<Pose> scratchPoses;     // robots' poses before the step
+  std::vector<char> scratchTouched;   // per robot slot: touched something during the step
 };
 
 /// Builds the world-frame shape of an obstacle definition.
