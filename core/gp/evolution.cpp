@@ -152,6 +152,8 @@ void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations
   context.winnerFitness[1] = contestants[1].fitness;
   context.loserFitness[0] = contestants[n - 1].fitness;
   context.loserFitness[1] = contestants[n - 2].fitness;
+  context.winnerStandardized[0] = StandardizedFitness(contestants[0].index);
+  context.winnerStandardized[1] = StandardizedFitness(contestants[1].index);
   method_->Breed(selection_, contestants[0].index, contestants[1].index, contestants[n - 1].index,
                  contestants[n - 2].index, context);
   records_[static_cast<std::size_t>(contestants[n - 1].index)] = Record{};
@@ -201,7 +203,9 @@ void Evolution::FinishGeneration(Stats* stats) {
   std::vector<double> standardized(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) standardized[static_cast<std::size_t>(i)] = StandardizedFitness(i);
   stats->entropy = Entropy(standardized);
-  method_->EndGeneration(selection_, standardized, stats->entropy);
+  std::vector<int> replaced;
+  method_->EndGeneration(selection_, standardized, stats->entropy, &replaced);
+  for (int i : replaced) records_[static_cast<std::size_t>(i)] = Record{};
   for (int i = 0; i < n; ++i) {
     Complexity c = method_->Measure(i);
     stats->avgSize += c.size;

@@ -48,8 +48,9 @@ struct MethodStats {
 
 /// A tournament's outcome, for methods that learn from it (ARL's differential fitness).
 struct BreedingContext {
-  double winnerFitness[2] = {};
+  double winnerFitness[2] = {};       ///< the winners' on-line fitness in this tournament
   double loserFitness[2] = {};
+  double winnerStandardized[2] = {};  ///< the winners' standardised fitness (gp/evolution.h)
 };
 
 class Method {
@@ -74,10 +75,13 @@ class Method {
   /// (crossover with the method's probability, mutation where the method has it).
   virtual void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB,
                      const BreedingContext& context) = 0;
-  /// Called once after each generation with every individual's standardised fitness;
-  /// population-level work (ARL epochs, utility counters) happens here.
-  virtual void EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy) {
-    (void)rng, (void)standardizedFitness, (void)entropy;
+  /// Called once after each generation with every individual's standardised fitness and the
+  /// population entropy; population-level work (ARL epochs, utility counters) happens here.
+  /// Individuals replaced by new ones (ARL's random newcomers) are appended to *replaced, so
+  /// the loop forgets their fitness records.
+  virtual void EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy,
+                             std::vector<int>* replaced) {
+    (void)rng, (void)standardizedFitness, (void)entropy, (void)replaced;
   }
 
   virtual Complexity Measure(int index) const = 0;

@@ -7,39 +7,64 @@
 namespace kgp::gp {
 namespace {
 
-// s0..s7, l0..l7 and the random-constant symbol.
-constexpr std::uint32_t kTerminalSymbols = 2 * kInputsPerKind + 1;
 constexpr double kKozaFunctionPointProbability = 0.9;
 
-Node TerminalFromSymbol(base::Rng& rng, std::uint32_t symbol) {
+Node TerminalFromSymbol(base::Rng& rng, std::uint32_t symbol, const TreeAlphabet& alphabet) {
   auto index = static_cast<std::int32_t>(symbol);
-  if (index < kInputsPerKind) return Terminal(Op::kSensor, index);
-  if (index < 2 * kInputsPerKind) return Terminal(Op::kLight, index - kInputsPerKind);
-  auto value = static_cast<std::int32_t>(base::UniformInt(rng, kMaxTreeConstant + 1));
-  return Terminal(Op::kConst, value);
+  if (alphabet.inputs) {
+    if (index < kInputsPerKind) return Terminal(Op::kSensor, index);
+    if (index < 2 * kInputsPerKind) return Terminal(Op::kLight, index - kInputsPerKind);
+    index -= 2 * kInputsPerKind;
+  }
+  if (alphabet.constants) {
+    if (index == 0) {
+      auto value = static_cast<std::int32_t>(base::UniformInt(rng, kMaxTreeConstant + 1));
+      return Terminal(Op::kConst, value);
+    }
+    --index;
+  }
+  KGP_ASSERT(index < alphabet.args);
+  return Terminal(Op::kArg, index);
+}
+
+// Appends function symbol `pick` (0 .. FunctionSymbols − 1) over the `arity` subtrees that end *out.
+void AppendFunctionSymbol(Tree* out, int pick, const TreeAlphabet& alphabet) {
+  if (pick < kFunctionSetSize) {
+    auto op = static_cast<Op>(static_cast<int>(kFirstFunction) + pick);
+    AppendFunction(out, op, OpArity(op));
+    return;
+  }
+  const CallSymbol& call = alphabet.calls[static_cast<std::size_t>(pick - kFunctionSetSize)];
+  AppendFunction(out, Op::kCall, call.arity, call.function);
+}
+
+int FunctionSymbolArity(int pick, const TreeAlphabet& alphabet) {
+  if (pick < kFunctionSetSize) return OpArity(static_cast<Op>(static_cast<int>(kFirstFunction) + pick));
+  return alphabet.calls[static_cast<std::size_t>(pick - kFunctionSetSize)].arity;
 }
 
 // Appends a random subtree of depth ≤ depthLeft to *out (exactly depthLeft when full; its
 // root a function when `functionRoot` and depthLeft > 0). Gives up, returning false, when the
 // subtree would take *out beyond maxSize nodes.
-bool Build(base::Rng& rng, int depthLeft, bool full, bool functionRoot, int maxSize, Tree* out) {
+bool Build(base::Rng& rng, int depthLeft, bool full, bool functionRoot, int maxSize, const TreeAlphabet& alphabet,
+           Tree* out) {
   if (static_cast<int>(out->size()) >= maxSize) return false;
   if (depthLeft == 0) {
-    out->push_back(RandomTerminal(rng));
+    out->push_back(RandomTerminal(rng, alphabet));
     return true;
   }
-  std::uint32_t symbols = full || functionRoot ? kFunctionSetSize : kFunctionSetSize + kTerminalSymbols;
+  const auto functions = static_cast<std::uint32_t>(alphabet.FunctionSymbols());
+  std::uint32_t symbols = full || functionRoot ? functions : functions + alphabet.TerminalSymbols();
   std::uint32_t pick = base::UniformInt(rng, symbols);
-  if (pick >= static_cast<std::uint32_t>(kFunctionSetSize)) {
-    out->push_back(TerminalFromSymbol(rng, pick - kFunctionSetSize));
+  if (pick >= functions) {
+    out->push_back(TerminalFromSymbol(rng, pick - functions, alphabet));
     return true;
   }
-  auto op = static_cast<Op>(static_cast<int>(kFirstFunction) + static_cast<int>(pick));
-  int arity = OpArity(op);
+  int arity = FunctionSymbolArity(static_cast<int>(pick), alphabet);
   for (int c = 0; c < arity; ++c)
-    if (!Build(rng, depthLeft - 1, full, false, maxSize, out)) return false;
+    if (!Build(rng, depthLeft - 1, full, false, maxSize, alphabet, out)) return false;
   if (static_cast<int>(out->size()) >= maxSize) return false;
-  AppendFunction(out, op, arity);
+  AppendFunctionSymbol(out, static_cast<int>(pick), alphabet);
   return true;
 }
 
@@ -59,7 +84,7 @@ bool ReplacementFits(const Tree& host, int index, int size, int depth, const Tre
 }
 
 // Build with retries: kOperatorAttempts draws per depth, then one level shallower.
-Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSize) {
+Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSize, const TreeAlphabet& alphabet) {
   KGP_ASSERT(maxSize >= 1 && depth >= 0);
   // A full tree of depth d has at least 2^(d+1) − 1 nodes: skip the depths that cannot fit.
   while (full && depth > 0 && (depth > 30 || (1 << (depth + 1)) - 1 > maxSize)) --depth;
@@ -67,7 +92,7 @@ Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSi
   for (;; --depth) {
     for (int attempt = 0; attempt < kOperatorAttempts; ++attempt) {
       tree.clear();
-      if (Build(rng, depth, full, functionRoot, maxSize, &tree)) return tree;
+      if (Build(rng, depth, full, functionRoot, maxSize, alphabet, &tree)) return tree;
     }
   }
 }
@@ -87,9 +112,13 @@ std::string_view PointSelectionName(PointSelection selection) {
   return selection == PointSelection::kKoza ? "koza" : "uniform";
 }
 
-Node RandomTerminal(base::Rng& rng) { return TerminalFromSymbol(rng, base::UniformInt(rng, kTerminalSymbols)); }
+Node RandomTerminal(base::Rng& rng, const TreeAlphabet& alphabet) {
+  KGP_ASSERT(alphabet.TerminalSymbols() > 0);
+  auto symbols = static_cast<std::uint32_t>(alphabet.TerminalSymbols());
+  return TerminalFromSymbol(rng, base::UniformInt(rng, symbols), alphabet);
+}
 
-Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits) {
+Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits, const TreeAlphabet& alphabet) {
   depth = std::max(0, std::min(depth, limits.maxDepth));
   bool full = init == TreeInit::kFull;
   if (init == TreeInit::kRamped) {
@@ -97,13 +126,14 @@ Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limi
     depth = base::UniformIntRange(rng, lo, depth);
     full = base::UniformInt(rng, 2) == 0;
   }
-  return Generate(rng, depth, full, true, limits.maxSize);
+  return Generate(rng, depth, full, true, limits.maxSize, alphabet);
 }
 
-TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits) {
+TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits,
+                          const TreeAlphabet& alphabet) {
   TreeProgram p;
-  p.results[0] = RandomTree(rng, init, depth, limits);
-  p.results[1] = RandomTree(rng, init, depth, limits);
+  p.results[0] = RandomTree(rng, init, depth, limits, alphabet);
+  p.results[1] = RandomTree(rng, init, depth, limits, alphabet);
   return p;
 }
 
@@ -142,20 +172,21 @@ bool CrossoverPrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const Tre
   return CrossoverTrees(rng, &a->results[k], &b->results[k], limits, selection);
 }
 
-void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection) {
+void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection,
+                   const TreeAlphabet& alphabet) {
   int i = SelectPoint(rng, *tree, selection);
   int replaced = (*tree)[static_cast<std::size_t>(i)].length + 1;
   TreeLimits room;  // what the limits leave at point i
   room.maxDepth = std::max(0, limits.maxDepth - NodeLevel(*tree, i));
   room.maxSize = std::max(1, limits.maxSize - (static_cast<int>(tree->size()) - replaced));
-  Tree subtree = Generate(rng, std::min(depth, room.maxDepth), false, false, room.maxSize);
+  Tree subtree = Generate(rng, std::min(depth, room.maxDepth), false, false, room.maxSize, alphabet);
   *tree = ReplaceSubtree(*tree, i, subtree, static_cast<int>(subtree.size()) - 1);
 }
 
 void MutateProgram(base::Rng& rng, TreeProgram* program, int depth, const TreeLimits& limits,
-                   PointSelection selection) {
+                   PointSelection selection, const TreeAlphabet& alphabet) {
   std::size_t k = base::UniformInt(rng, 2);
-  MutateSubtree(rng, &program->results[k], depth, limits, selection);
+  MutateSubtree(rng, &program->results[k], depth, limits, selection, alphabet);
 }
 
 }  // namespace kgp::gp

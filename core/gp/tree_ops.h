@@ -1,13 +1,16 @@
 // Random trees and the tree variation operators: subtree crossover and subtree mutation.
 //
-// Every operator keeps its result within TreeLimits. Terminals are drawn from 17 symbols with
-// equal probability: s0..s7, l0..l7 and one "random constant" symbol whose value is then drawn
-// uniformly from 0..8192 (Koza's ephemeral random constant). Functions are drawn uniformly
-// from the 10 of the function set.
+// Every operator keeps its result within TreeLimits. Random trees are built from a
+// TreeAlphabet. The standard one (the tree method's) has 17 terminal symbols drawn with equal
+// probability: s0..s7, l0..l7 and one "random constant" symbol whose value is then drawn
+// uniformly from 0..8192 (Koza's ephemeral random constant); functions are drawn uniformly from
+// the 10 of the function set. The hierarchical methods add calls and ARG terminals, or drop the
+// inputs (ADF bodies); every symbol of an alphabet is equally likely.
 #ifndef KGP_GP_TREE_OPS_H
 #define KGP_GP_TREE_OPS_H
 
 #include <string_view>
+#include <vector>
 
 #include "core/base/rng.h"
 #include "core/gp/tree.h"
@@ -32,17 +35,37 @@ enum class PointSelection {
 /// "koza", "uniform".
 std::string_view PointSelectionName(PointSelection selection);
 
+/// A call a random tree may contain: function `function` of the method's table, `arity` arguments.
+struct CallSymbol {
+  int function = 0;
+  int arity = 0;
+};
+
+/// The symbols random trees are built from. Functions: the tree function set, then `calls`.
+/// Terminals: s0..s7 and l0..l7 (if `inputs`), the random constant (if `constants`), then
+/// ARG0..ARG<args−1>. At least one terminal symbol must remain.
+struct TreeAlphabet {
+  std::vector<CallSymbol> calls;
+  bool inputs = true;
+  bool constants = true;
+  int args = 0;
+
+  int FunctionSymbols() const { return kFunctionSetSize + static_cast<int>(calls.size()); }
+  int TerminalSymbols() const { return (inputs ? 2 * kInputsPerKind : 0) + (constants ? 1 : 0) + args; }
+};
+
 /// Attempts a limited operator makes before giving up (the operand then stays unchanged).
 inline constexpr int kOperatorAttempts = 8;
 
 /// A random terminal node (see the header comment for the odds).
-Node RandomTerminal(base::Rng& rng);
+Node RandomTerminal(base::Rng& rng, const TreeAlphabet& alphabet = {});
 /// A random tree of the given method and depth (depth ≤ limits.maxDepth). A tree larger than
 /// limits.maxSize is drawn again, up to kOperatorAttempts times; then the depth is lowered by
 /// one and the draws repeat, so a tree within the limits always comes back.
-Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits);
+Tree RandomTree(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits, const TreeAlphabet& alphabet = {});
 /// An individual: RandomTree for m1, then for m2.
-TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits);
+TreeProgram RandomProgram(base::Rng& rng, TreeInit init, int depth, const TreeLimits& limits,
+                          const TreeAlphabet& alphabet = {});
 
 /// Index of a random node of `tree` under `selection`.
 int SelectPoint(base::Rng& rng, const Tree& tree, PointSelection selection);
@@ -60,10 +83,11 @@ bool CrossoverPrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const Tre
 /// subtree of depth ≤ `depth` (its root may be a terminal), drawn within what the limits leave
 /// at that point, so the result always fits: near the limits the new subtree is smaller, at
 /// worst a terminal.
-void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection);
+void MutateSubtree(base::Rng& rng, Tree* tree, int depth, const TreeLimits& limits, PointSelection selection,
+                   const TreeAlphabet& alphabet = {});
 /// MutateSubtree on result tree k ∈ {m1, m2} drawn uniformly.
 void MutateProgram(base::Rng& rng, TreeProgram* program, int depth, const TreeLimits& limits,
-                   PointSelection selection);
+                   PointSelection selection, const TreeAlphabet& alphabet = {});
 
 }  // namespace kgp::gp
 

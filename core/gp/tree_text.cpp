@@ -180,6 +180,97 @@ bool ParseResultForm(TextScanner* scanner, const TreeSymbols& symbols, int* whic
   return true;
 }
 
+// Result forms until the end of the text: both trees, each exactly once.
+bool ParseResultTrees(TextScanner* scanner, const TreeLimits& limits, const TreeSymbols& symbols, TreeProgram* out,
+                      base::Diagnostics* errors) {
+  TreeProgram program;
+  Token seen[2];
+  bool have[2] = {false, false};
+  while (scanner->Peek().kind != TokenKind::kEnd) {
+    Token start = scanner->Peek();
+    int k = 0;
+    Tree tree;
+    if (!ParseResultForm(scanner, symbols, &k, &tree, errors)) return false;
+    std::string problem = ValidateTree(tree, limits, symbols);
+    if (have[k]) {
+      problem = "a second " + std::string(kResultNames[k]) + " tree (the first is at line " +
+                std::to_string(seen[k].line) + ")";
+    } else if (!problem.empty()) {
+      problem = "the " + std::string(kResultNames[k]) + " tree has " + problem;
+    }
+    if (!problem.empty()) {
+      errors->push_back(ErrorAt(start, problem));
+      return false;
+    }
+    program.results[static_cast<std::size_t>(k)] = std::move(tree);
+    have[k] = true;
+    seen[k] = start;
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (have[k]) continue;
+    errors->push_back(ErrorAt(scanner->Peek(), "missing the (" + std::string(kResultNames[k]) + " ...) tree"));
+    return false;
+  }
+  *out = std::move(program);
+  return true;
+}
+
+// Whether the next form is "(defun": peeks through a copy of the scanner.
+bool StartsDefinition(TextScanner* scanner) {
+  TextScanner ahead = *scanner;
+  return ahead.Next().kind == TokenKind::kLeftParen && ahead.Next().text == "defun";
+}
+
+// Why `name` cannot name a function ("" if it can).
+std::string NameProblem(std::string_view name, const std::vector<FunctionDefinition>& earlier) {
+  std::int32_t i = 0;
+  if (FunctionByName(name) != Op::kCount) return "is a primitive function";
+  if (IndexedName(name, "s", kInputsPerKind, &i) || IndexedName(name, "l", kInputsPerKind, &i) ||
+      (name.size() > 3 && name.substr(0, 3) == "ARG"))
+    return "is a terminal";
+  if (name == "m1" || name == "m2" || name == "defun") return "is reserved";
+  for (const FunctionDefinition& f : earlier)
+    if (f.name == name) return "is already defined";
+  return "";
+}
+
+// "(" "defun" NAME "(" ARG0 ... ")" body ")".
+bool ParseDefinition(TextScanner* scanner, const std::vector<FunctionDefinition>& earlier, const TreeLimits& limits,
+                     FunctionDefinition* out, base::Diagnostics* errors) {
+  auto fail = [&](const Token& at, std::string message) {
+    errors->push_back(ErrorAt(at, std::move(message)));
+    return false;
+  };
+  scanner->Next();  // "("
+  scanner->Next();  // "defun"
+  Token name = scanner->Next();
+  if (name.kind != TokenKind::kSymbol) return fail(name, "expected a function name after defun, found " + Describe(name));
+  std::string problem = NameProblem(name.text, earlier);
+  if (!problem.empty()) return fail(name, "'" + std::string(name.text) + "' " + problem + " and cannot name a function");
+  Token open = scanner->Next();
+  if (open.kind != TokenKind::kLeftParen) return fail(open, "expected '(' and the parameters, found " + Describe(open));
+  int arity = 0;
+  for (Token t = scanner->Next(); t.kind != TokenKind::kRightParen; t = scanner->Next()) {
+    if (t.text != "ARG" + std::to_string(arity))
+      return fail(t, "expected parameter ARG" + std::to_string(arity) + " or ')', found " + Describe(t));
+    ++arity;
+  }
+  TreeSymbols symbols = SymbolsOf(earlier);
+  symbols.argCount = arity;
+  Token start = scanner->Peek();
+  Tree body;
+  if (!ParseTree(scanner, symbols, &body, errors)) return false;
+  problem = ValidateTree(body, limits, symbols);
+  if (!problem.empty()) return fail(start, "the body of " + std::string(name.text) + " has " + problem);
+  Token close = scanner->Next();
+  if (close.kind != TokenKind::kRightParen)
+    return fail(close, "expected ')' after the body of " + std::string(name.text) + ", found " + Describe(close));
+  out->name = std::string(name.text);
+  out->arity = arity;
+  out->body = std::move(body);
+  return true;
+}
+
 }  // namespace
 
 std::string FormatTree(const Tree& tree, const TreeSymbols& symbols) {
@@ -207,35 +298,39 @@ bool ParseTree(TextScanner* scanner, const TreeSymbols& symbols, Tree* out, base
 bool ParseTreeProgram(std::string_view text, const TreeLimits& limits, TreeProgram* out, base::Diagnostics* errors,
                       const TreeSymbols& symbols) {
   TextScanner scanner(text, false);
+  return ParseResultTrees(&scanner, limits, symbols, out, errors);
+}
+
+TreeSymbols SymbolsOf(const std::vector<FunctionDefinition>& functions) {
+  TreeSymbols symbols;
+  for (const FunctionDefinition& f : functions) symbols.functions.push_back({f.name, f.arity});
+  return symbols;
+}
+
+std::string FormatDefinedProgram(const DefinedProgram& program) {
+  TreeSymbols symbols = SymbolsOf(program.functions);
+  std::string out;
+  for (const FunctionDefinition& f : program.functions) {
+    out += "(defun " + f.name + " (";
+    for (int a = 0; a < f.arity; ++a) out += (a ? " ARG" : "ARG") + std::to_string(a);
+    out += ") " + FormatTree(f.body, symbols) + ")\n";
+  }
+  return out + FormatTreeProgram(program.program, symbols);
+}
+
+bool ParseDefinedProgram(std::string_view text, const TreeLimits& limits, const TreeLimits& bodyLimits,
+                         DefinedProgram* out, base::Diagnostics* errors) {
+  TextScanner scanner(text, false);
+  std::vector<FunctionDefinition> functions;
+  while (StartsDefinition(&scanner)) {
+    FunctionDefinition f;
+    if (!ParseDefinition(&scanner, functions, bodyLimits, &f, errors)) return false;
+    functions.push_back(std::move(f));
+  }
   TreeProgram program;
-  Token seen[2];
-  bool have[2] = {false, false};
-  while (scanner.Peek().kind != TokenKind::kEnd) {
-    Token start = scanner.Peek();
-    int k = 0;
-    Tree tree;
-    if (!ParseResultForm(&scanner, symbols, &k, &tree, errors)) return false;
-    std::string problem = ValidateTree(tree, limits, symbols);
-    if (have[k]) {
-      problem = "a second " + std::string(kResultNames[k]) + " tree (the first is at line " +
-                std::to_string(seen[k].line) + ")";
-    } else if (!problem.empty()) {
-      problem = "the " + std::string(kResultNames[k]) + " tree has " + problem;
-    }
-    if (!problem.empty()) {
-      errors->push_back(ErrorAt(start, problem));
-      return false;
-    }
-    program.results[static_cast<std::size_t>(k)] = std::move(tree);
-    have[k] = true;
-    seen[k] = start;
-  }
-  for (int k = 0; k < 2; ++k) {
-    if (have[k]) continue;
-    errors->push_back(ErrorAt(scanner.Peek(), "missing the (" + std::string(kResultNames[k]) + " ...) tree"));
-    return false;
-  }
-  *out = std::move(program);
+  if (!ParseResultTrees(&scanner, limits, SymbolsOf(functions), &program, errors)) return false;
+  out->functions = std::move(functions);
+  out->program = std::move(program);
   return true;
 }
 

@@ -14,6 +14,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/base/diagnostic.h"
 #include "core/gp/text_scanner.h"
@@ -26,6 +27,37 @@ namespace kgp::gp {
 std::string FormatTree(const Tree& tree, const TreeSymbols& symbols = {});
 /// The whole program: "(m1 <tree>)\n(m2 <tree>)\n".
 std::string FormatTreeProgram(const TreeProgram& program, const TreeSymbols& symbols = {});
+
+/// A named function printed before the result trees as "(defun NAME (ARG0 ARG1) body)".
+struct FunctionDefinition {
+  std::string name;
+  int arity = 0;  ///< the body uses ARG0..ARG<arity−1>
+  Tree body;
+
+  friend bool operator==(const FunctionDefinition& a, const FunctionDefinition& b) {
+    return a.name == b.name && a.arity == b.arity && a.body == b.body;
+  }
+};
+
+/// A program with function definitions (ADF, Module Acquisition, ARL): call node value i in a
+/// body or result tree names functions[i]. A body calls only functions defined before it, so
+/// definitions are never recursive.
+struct DefinedProgram {
+  std::vector<FunctionDefinition> functions;
+  TreeProgram program;
+};
+
+/// The call names and arities of `functions`, for FormatTree and ParseTree.
+TreeSymbols SymbolsOf(const std::vector<FunctionDefinition>& functions);
+/// One "(defun ...)" line per function, in order, then FormatTreeProgram.
+std::string FormatDefinedProgram(const DefinedProgram& program);
+/// Parses "(defun NAME (ARG0 ... ARGk) body)" forms, then the two result trees. A function
+/// name is a symbol that is not a primitive, an input, an ARG, m1, m2, defun or an earlier
+/// definition; the parameters are ARG0, ARG1, ... in order; a body may call only earlier
+/// definitions. Bodies are checked against `bodyLimits`, result trees against `limits`. On
+/// failure returns false with one located error and leaves *out unchanged.
+bool ParseDefinedProgram(std::string_view text, const TreeLimits& limits, const TreeLimits& bodyLimits,
+                         DefinedProgram* out, base::Diagnostics* errors);
 
 /// Parses one expression from `scanner` into *out (replacing it).
 ///   expr := terminal | "(" function expr* ")"
