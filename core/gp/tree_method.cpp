@@ -29,26 +29,41 @@ void ReadEnum(base::ObjectReader* r, std::string_view key, const Enum (&values)[
 
 }  // namespace
 
+void ReadTreeParamKeys(base::ObjectReader* r, TreeParams* p) {
+  ReadEnum(r, "init", kInits, TreeInitName, &p->init);
+  r->Int("max_depth", &p->maxDepth, 0, kMaxTreeDepth);
+  r->Int("init_depth", &p->initDepth, 0, kMaxTreeDepth);
+  r->Int("max_size", &p->maxSize, 1, kMaxTreeNodes);
+  r->Number("crossover_probability", &p->crossoverProbability, 0, 1);
+  ReadEnum(r, "crossover_points", kSelections, PointSelectionName, &p->crossoverPoints);
+  r->Number("subtree_mutation_probability", &p->subtreeMutationProbability, 0, 1);
+  r->Int("mutation_depth", &p->mutationDepth, 0, kMaxTreeDepth);
+  if (p->initDepth > p->maxDepth)
+    r->Error("init_depth",
+             "init_depth " + std::to_string(p->initDepth) + " exceeds max_depth " + std::to_string(p->maxDepth));
+  if (p->mutationDepth > p->maxDepth)
+    r->Error("mutation_depth", "mutation_depth " + std::to_string(p->mutationDepth) + " exceeds max_depth " +
+                                   std::to_string(p->maxDepth));
+}
+
+void WriteTreeParamKeys(const TreeParams& p, base::Json* j) {
+  (*j)["init"] = std::string(TreeInitName(p.init));
+  (*j)["init_depth"] = p.initDepth;
+  (*j)["max_depth"] = p.maxDepth;
+  (*j)["max_size"] = p.maxSize;
+  (*j)["crossover_probability"] = p.crossoverProbability;
+  (*j)["crossover_points"] = std::string(PointSelectionName(p.crossoverPoints));
+  (*j)["subtree_mutation_probability"] = p.subtreeMutationProbability;
+  (*j)["mutation_depth"] = p.mutationDepth;
+}
+
 bool ReadTreeParams(const base::Json& json, const std::string& path, TreeParams* out, base::Diagnostics* errors) {
   if (json.is_null()) return true;
   TreeParams p = *out;
   base::Diagnostics found;
   {
     base::ObjectReader r(json, path, &found);
-    ReadEnum(&r, "init", kInits, TreeInitName, &p.init);
-    r.Int("max_depth", &p.maxDepth, 0, kMaxTreeDepth);
-    r.Int("init_depth", &p.initDepth, 0, kMaxTreeDepth);
-    r.Int("max_size", &p.maxSize, 1, kMaxTreeNodes);
-    r.Number("crossover_probability", &p.crossoverProbability, 0, 1);
-    ReadEnum(&r, "crossover_points", kSelections, PointSelectionName, &p.crossoverPoints);
-    r.Number("subtree_mutation_probability", &p.subtreeMutationProbability, 0, 1);
-    r.Int("mutation_depth", &p.mutationDepth, 0, kMaxTreeDepth);
-    if (p.initDepth > p.maxDepth)
-      r.Error("init_depth",
-              "init_depth " + std::to_string(p.initDepth) + " exceeds max_depth " + std::to_string(p.maxDepth));
-    if (p.mutationDepth > p.maxDepth)
-      r.Error("mutation_depth", "mutation_depth " + std::to_string(p.mutationDepth) + " exceeds max_depth " +
-                                    std::to_string(p.maxDepth));
+    ReadTreeParamKeys(&r, &p);
   }
   errors->insert(errors->end(), found.begin(), found.end());
   if (base::HasErrors(found)) return false;
@@ -58,14 +73,7 @@ bool ReadTreeParams(const base::Json& json, const std::string& path, TreeParams*
 
 base::Json TreeParamsJson(const TreeParams& p) {
   base::Json j = base::Json::object();
-  j["init"] = std::string(TreeInitName(p.init));
-  j["init_depth"] = p.initDepth;
-  j["max_depth"] = p.maxDepth;
-  j["max_size"] = p.maxSize;
-  j["crossover_probability"] = p.crossoverProbability;
-  j["crossover_points"] = std::string(PointSelectionName(p.crossoverPoints));
-  j["subtree_mutation_probability"] = p.subtreeMutationProbability;
-  j["mutation_depth"] = p.mutationDepth;
+  WriteTreeParamKeys(p, &j);
   return j;
 }
 

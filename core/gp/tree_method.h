@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/json.h"
 #include "core/gp/method.h"
 #include "core/gp/tree.h"
 #include "core/gp/tree_ops.h"
@@ -26,6 +27,13 @@ struct TreeParams {
 
   TreeLimits Limits() const { return {maxDepth, maxSize}; }
 };
+
+/// Reads the tree keys above through `reader` into *out and checks them against each other:
+/// the hierarchical methods, whose parameters extend the tree method's, read them this way
+/// before their own keys.
+void ReadTreeParamKeys(base::ObjectReader* reader, TreeParams* out);
+/// Writes the tree keys into the object *json.
+void WriteTreeParamKeys(const TreeParams& params, base::Json* json);
 
 /// Reads `json` (an object, or null for all defaults) over the values already in *out. On any
 /// error (located by JSON path under `path`; unknown keys are errors) returns false and leaves
