@@ -116,6 +116,7 @@ void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, D
   r.Int("generations", &def->generations, 1, 10000000);
   r.Int("snapshot_every", &def->snapshotEvery, 0, 10000000);
   r.Choice("others", &def->others, {"braitenberg", "still"});
+  r.Bool("elitism", &e.elitism);
   if (e.tournament > e.population) r.Error("tournament", "cannot exceed the population");
   if (const Json* rescue = r.Get("rescue")) {
     ObjectReader rr(*rescue, r.PathOf("rescue"), errors, unknown);
@@ -269,6 +270,7 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
             {"generations", def.generations},
             {"snapshot_every", def.snapshotEvery},
             {"others", def.others},
+            {"elitism", e.elitism},
             {"rescue", {{"enabled", e.rescue}, {"steps", e.rescueSteps}, {"distance", e.rescueDistanceMm}}}}},
           {"seed", def.seed}};
 }

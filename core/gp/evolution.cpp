@@ -7,14 +7,12 @@
 #include "core/base/det_math.h"
 
 namespace kgp::gp {
-namespace {
 
-struct Contestant {
-  int index;
-  double fitness;
-};
-
-}  // namespace
+void SpareChampion(int champion, std::vector<Contestant>* ranked) {
+  auto it = std::find_if(ranked->begin(), ranked->end(), [champion](const Contestant& c) { return c.index == champion; });
+  if (it == ranked->end() || it - ranked->begin() < static_cast<std::ptrdiff_t>(ranked->size()) - 2) return;
+  std::rotate(ranked->begin() + 1, it, it + 1);  // the champion becomes the second winner
+}
 
 ProgramInputs ProgramInputsFor(const sim::SensorReadings& r) {
   ProgramInputs in;
@@ -146,6 +144,7 @@ void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations
   // Best first; ties keep the draw order, so the ranking is the same on every platform.
   std::stable_sort(contestants.begin(), contestants.end(),
                    [](const Contestant& a, const Contestant& b) { return a.fitness > b.fitness; });
+  if (params_.elitism) SpareChampion(Champion(), &contestants);
   const std::size_t n = contestants.size();
   BreedingContext context;
   context.winnerFitness[0] = contestants[0].fitness;

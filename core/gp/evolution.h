@@ -34,7 +34,19 @@ struct EvolutionParams {
   /// What the fitness script's m1, m2 are: the commands (the paper) or, when true, the wheel
   /// speeds the body's actual motion implies (a robot pressed against a wall earns nothing).
   bool measuredMotors = false;
+  /// The champion (see Evolution::Champion) never loses a tournament: if it ranks among the
+  /// two worst, it takes the second winner's place and that contestant is replaced instead.
+  bool elitism = false;
 };
+
+/// A tournament contestant and the fitness of its evaluation.
+struct Contestant {
+  int index;
+  double fitness;
+};
+/// Elitism: if `champion` ranks among the two worst of `ranked` (best first), it moves to
+/// second place, so the two contestants below it are the ones replaced.
+void SpareChampion(int champion, std::vector<Contestant>* ranked);
 
 /// The fixed sensor vectors on which standardised fitness is measured (one per case).
 struct StandardCase {

@@ -81,6 +81,14 @@ TEST_CASE("golden hashes of short runs per method", "[exp][golden]") {
   CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "9e97bc701073b09f");
 }
 
+TEST_CASE("elitism changes the run and is reproducible", "[exp]") {
+  const std::vector<std::string> elitist = {"evolution.population=20", "evolution.generations=3",
+                                            "evolution.steps_per_eval=5", "evolution.elitism=true"};
+  std::string once = StatsHash(LoadAsset("obstacle_tree", elitist));
+  CHECK(once == StatsHash(LoadAsset("obstacle_tree", elitist)));
+  CHECK(once != "01bfc2db3fcdd462");  // the same run without elitism
+}
+
 TEST_CASE("a run resumed from a snapshot ends like an uninterrupted run", "[exp]") {
   exp::ExperimentDef def = LoadAsset("wall_tree", {"evolution.population=20", "evolution.generations=6",
                                                    "evolution.steps_per_eval=5"});
