@@ -2,6 +2,7 @@
 
 #include "core/base/assert.h"
 #include "core/gp/linear_text.h"
+#include "core/gp/method_json.h"
 #include "core/gp/population_io.h"
 
 namespace kgp::gp {
@@ -17,23 +18,17 @@ bool Int32Of(const base::Json& v, std::int32_t* out) {
   return true;
 }
 
+void ReadLinearParamKeys(base::ObjectReader* r, LinearParams* p) {
+  r->Int("max_instructions", &p->maxInstructions, 1, kMaxLinearInstructions);
+  r->Number("crossover_probability", &p->crossoverProbability, 0, 1);
+  r->Number("mutation_probability", &p->mutationProbability, 0, 1);
+  r->Bool("memory", &p->memory);
+}
+
 }  // namespace
 
 bool ReadLinearParams(const base::Json& json, const std::string& path, LinearParams* out, base::Diagnostics* errors) {
-  if (json.is_null()) return true;
-  LinearParams p = *out;
-  base::Diagnostics found;
-  {
-    base::ObjectReader r(json, path, &found);
-    r.Int("max_instructions", &p.maxInstructions, 1, kMaxLinearInstructions);
-    r.Number("crossover_probability", &p.crossoverProbability, 0, 1);
-    r.Number("mutation_probability", &p.mutationProbability, 0, 1);
-    r.Bool("memory", &p.memory);
-  }
-  errors->insert(errors->end(), found.begin(), found.end());
-  if (base::HasErrors(found)) return false;
-  *out = p;
-  return true;
+  return ReadParamsOver(json, path, ReadLinearParamKeys, out, errors);
 }
 
 base::Json LinearParamsJson(const LinearParams& p) {
@@ -133,21 +128,12 @@ bool LinearMethod::ReadRegisters(base::ObjectReader* reader, std::size_t count, 
 }
 
 bool LinearMethod::Load(const base::Json& json, base::Diagnostics* errors) {
-  std::vector<LinearProgram> loaded;
+  auto parse = [&](const std::string& text, LinearProgram* out, base::Diagnostics* textErrors) {
+    return ParseLinearProgram(text, params_.maxInstructions, out, textErrors);
+  };
   std::vector<LinearState> states;
-  base::Diagnostics found;
-  {
-    base::ObjectReader r(json, "", &found);
-    bool ok = ReadPopulation(&r, Name(), [&](const std::string& text, base::Diagnostics* textErrors) {
-      loaded.emplace_back();
-      return ParseLinearProgram(text, params_.maxInstructions, &loaded.back(), textErrors);
-    }, &found);
-    if (ok) ReadRegisters(&r, loaded.size(), &states);
-    else r.Get("registers");  // not reported as unknown when the population itself failed
-  }  // the reader reports unknown keys here
-  errors->insert(errors->end(), found.begin(), found.end());
-  if (base::HasErrors(found)) return false;
-  population_ = std::move(loaded);
+  SavedKey registers{"registers", [&](base::ObjectReader* r, std::size_t count) { ReadRegisters(r, count, &states); }};
+  if (!LoadPopulation(json, Name(), parse, &population_, errors, registers)) return false;
   states_ = std::move(states);
   return true;
 }

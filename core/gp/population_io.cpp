@@ -1,19 +1,9 @@
 #include "core/gp/population_io.h"
 
+#include "core/gp/method_json.h"
+
 namespace kgp::gp {
 namespace {
-
-// The text diagnostics of element `path`, with their position moved into the message (the
-// line and column are inside the program text, not the JSON file).
-void Readdress(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors) {
-  for (base::Diagnostic d : textErrors) {
-    if (d.line > 0)
-      d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
-    d.line = d.column = 0;
-    d.path = path;
-    errors->push_back(std::move(d));
-  }
-}
 
 bool CheckMethod(base::ObjectReader* reader, std::string_view method) {
   std::string name;
@@ -30,6 +20,16 @@ base::Json PopulationJson(std::string_view method, const std::vector<std::string
   j["method"] = std::string(method);
   j["population"] = texts;
   return j;
+}
+
+void AddressTextErrors(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors) {
+  for (base::Diagnostic d : textErrors) {
+    if (d.line > 0)
+      d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
+    d.line = d.column = 0;
+    d.path = path;
+    errors->push_back(std::move(d));
+  }
 }
 
 bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const ParseIndividual& parse,
@@ -57,10 +57,20 @@ bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const P
     } else if (parse(item.get<std::string>(), &textErrors)) {
       continue;
     }
-    Readdress(textErrors, base::JoinPath(path, i), errors);
+    AddressTextErrors(textErrors, base::JoinPath(path, i), errors);
     ok = false;
   }
   return ok;
+}
+
+bool detail::ReadSavedPopulation(const base::Json& json, std::string_view method, const ParseIndividual& parse,
+                                 const SavedKey& extra, base::Diagnostics* errors) {
+  return ReadWholeObject(json, "", [&](base::ObjectReader* reader) {
+    bool parsed = ReadPopulation(reader, method, parse, reader->Errors());
+    if (extra.key.empty()) return;
+    if (parsed) extra.read(reader, reader->Get("population")->size());
+    else reader->Get(extra.key);  // not reported as unknown when the population itself failed
+  }, errors);
 }
 
 }  // namespace kgp::gp

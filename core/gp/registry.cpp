@@ -1,6 +1,9 @@
 #include "core/gp/registry.h"
 
+#include "core/gp/adf_method.h"
+#include "core/gp/arl_method.h"
 #include "core/gp/linear_method.h"
+#include "core/gp/ma_method.h"
 #include "core/gp/text_scanner.h"
 #include "core/gp/tree_method.h"
 
@@ -15,10 +18,10 @@ struct Entry {
   Factory create;
 };
 
-// One row per method; the hierarchical methods join here.
+// One row per method, in the paper's order.
 constexpr Entry kMethods[] = {
-    {"tree", CreateTreeMethod},
-    {"linear", CreateLinearMethod},
+    {"tree", CreateTreeMethod}, {"linear", CreateLinearMethod}, {"adf", CreateAdfMethod},
+    {"ma", CreateMaMethod},     {"arl", CreateArlMethod},
 };
 
 }  // namespace

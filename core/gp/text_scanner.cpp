@@ -102,6 +102,7 @@ base::Diagnostic ErrorAt(const Token& token, std::string message) {
 }
 
 bool NumberValue(const Token& token, std::int32_t max, std::int32_t* out) {
+  if (token.text.empty()) return false;
   std::int64_t v = 0;
   for (char c : token.text) {
     if (!IsDigit(c) || v > max) return false;
@@ -110,6 +111,15 @@ bool NumberValue(const Token& token, std::int32_t max, std::int32_t* out) {
   if (v > max) return false;
   *out = static_cast<std::int32_t>(v);
   return true;
+}
+
+bool IndexedName(std::string_view text, std::string_view prefix, int count, std::int32_t* index) {
+  if (text.substr(0, prefix.size()) != prefix) return false;
+  std::string_view digits = text.substr(prefix.size());
+  if (digits.size() > 1 && digits[0] == '0') return false;  // one spelling per index
+  Token t;
+  t.text = digits;
+  return count > 0 && NumberValue(t, count - 1, index);
 }
 
 std::string SuggestName(std::string_view name, const std::vector<std::string>& candidates) {

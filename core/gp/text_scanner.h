@@ -50,8 +50,12 @@ class TextScanner {
 std::string Describe(const Token& token);
 /// An error diagnostic at the token's position.
 base::Diagnostic ErrorAt(const Token& token, std::string message);
-/// The value of a kNumber token if it is ≤ max; false when larger (or too long for int32).
+/// The value of a kNumber token if it is ≤ max; false when larger (or too long for int32), and
+/// for an empty token text.
 bool NumberValue(const Token& token, std::int32_t max, std::int32_t* out);
+/// Reads a name "<prefix><digits>" ("s3", "ARG0", "F12") whose number is in [0, count), written
+/// without leading zeros; false if `text` is not of that form.
+bool IndexedName(std::string_view text, std::string_view prefix, int count, std::int32_t* index);
 /// `name` if it matches a candidate ignoring case, else the closest by edit distance, else "".
 std::string SuggestName(std::string_view name, const std::vector<std::string>& candidates);
 

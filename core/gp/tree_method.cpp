@@ -1,6 +1,7 @@
 #include "core/gp/tree_method.h"
 
 #include "core/base/assert.h"
+#include "core/gp/method_json.h"
 #include "core/gp/population_io.h"
 #include "core/gp/tree_text.h"
 
@@ -58,17 +59,7 @@ void WriteTreeParamKeys(const TreeParams& p, base::Json* j) {
 }
 
 bool ReadTreeParams(const base::Json& json, const std::string& path, TreeParams* out, base::Diagnostics* errors) {
-  if (json.is_null()) return true;
-  TreeParams p = *out;
-  base::Diagnostics found;
-  {
-    base::ObjectReader r(json, path, &found);
-    ReadTreeParamKeys(&r, &p);
-  }
-  errors->insert(errors->end(), found.begin(), found.end());
-  if (base::HasErrors(found)) return false;
-  *out = p;
-  return true;
+  return ReadParamsOver(json, path, ReadTreeParamKeys, out, errors);
 }
 
 base::Json TreeParamsJson(const TreeParams& p) {
@@ -126,19 +117,10 @@ base::Json TreeMethod::Save() const {
 }
 
 bool TreeMethod::Load(const base::Json& json, base::Diagnostics* errors) {
-  std::vector<TreeProgram> loaded;
-  base::Diagnostics found;
-  {
-    base::ObjectReader r(json, "", &found);
-    ReadPopulation(&r, Name(), [&](const std::string& text, base::Diagnostics* textErrors) {
-      loaded.emplace_back();
-      return ParseTreeProgram(text, params_.Limits(), &loaded.back(), textErrors);
-    }, &found);
-  }  // the reader reports unknown keys here
-  errors->insert(errors->end(), found.begin(), found.end());
-  if (base::HasErrors(found)) return false;
-  population_ = std::move(loaded);
-  return true;
+  auto parse = [&](const std::string& text, TreeProgram* out, base::Diagnostics* textErrors) {
+    return ParseTreeProgram(text, params_.Limits(), out, textErrors);
+  };
+  return LoadPopulation(json, Name(), parse, &population_, errors);
 }
 
 const TreeProgram& TreeMethod::Individual(int index) const {

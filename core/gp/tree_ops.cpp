@@ -87,7 +87,7 @@ bool ReplacementFits(const Tree& host, int index, int size, int depth, const Tre
 Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSize, const TreeAlphabet& alphabet) {
   KGP_ASSERT(maxSize >= 1 && depth >= 0);
   // A full tree of depth d has at least 2^(d+1) − 1 nodes: skip the depths that cannot fit.
-  while (full && depth > 0 && (depth > 30 || (1 << (depth + 1)) - 1 > maxSize)) --depth;
+  while (full && depth > 0 && (depth >= 30 || (1 << (depth + 1)) - 1 > maxSize)) --depth;
   Tree tree;
   for (;; --depth) {
     for (int attempt = 0; attempt < kOperatorAttempts; ++attempt) {

@@ -42,16 +42,6 @@ std::string Suggestion(std::string_view name, const std::vector<std::string>& ca
   return guess.empty() ? "" : " (did you mean '" + guess + "'?)";
 }
 
-// Reads "<letter><digits>" with the number in [0, count); false if `text` is not of that form.
-bool IndexedName(std::string_view text, std::string_view prefix, int count, std::int32_t* index) {
-  if (text.size() <= prefix.size() || text.substr(0, prefix.size()) != prefix) return false;
-  std::string_view digits = text.substr(prefix.size());
-  if (digits.size() > 1 && digits[0] == '0') return false;  // one spelling per index
-  Token t;
-  t.text = digits;
-  return NumberValue(t, count - 1, index) && count > 0;
-}
-
 class TreeParser {
  public:
   TreeParser(TextScanner* scanner, const TreeSymbols& symbols, base::Diagnostics* errors)
@@ -268,6 +258,8 @@ bool ParseDefinition(TextScanner* scanner, const std::vector<FunctionDefinition>
   out->name = std::string(name.text);
   out->arity = arity;
   out->body = std::move(body);
+  out->nameLine = name.line;
+  out->nameColumn = name.column;
   return true;
 }
 
@@ -299,6 +291,10 @@ bool ParseTreeProgram(std::string_view text, const TreeLimits& limits, TreeProgr
                       const TreeSymbols& symbols) {
   TextScanner scanner(text, false);
   return ParseResultTrees(&scanner, limits, symbols, out, errors);
+}
+
+base::Diagnostic ErrorAtName(const FunctionDefinition& function, std::string message) {
+  return base::TextError(function.nameLine, function.nameColumn, std::move(message));
 }
 
 TreeSymbols SymbolsOf(const std::vector<FunctionDefinition>& functions) {

@@ -33,6 +33,9 @@ struct FunctionDefinition {
   std::string name;
   int arity = 0;  ///< the body uses ARG0..ARG<arity−1>
   Tree body;
+  /// Where ParseDefinedProgram found the name (1-based; 0 when not parsed), so that methods
+  /// can locate problems they find after parsing. Not part of what == compares.
+  int nameLine = 0, nameColumn = 0;
 
   friend bool operator==(const FunctionDefinition& a, const FunctionDefinition& b) {
     return a.name == b.name && a.arity == b.arity && a.body == b.body;
@@ -47,6 +50,8 @@ struct DefinedProgram {
   TreeProgram program;
 };
 
+/// An error at the name of parsed definition `function`.
+base::Diagnostic ErrorAtName(const FunctionDefinition& function, std::string message);
 /// The call names and arities of `functions`, for FormatTree and ParseTree.
 TreeSymbols SymbolsOf(const std::vector<FunctionDefinition>& functions);
 /// One "(defun ...)" line per function, in order, then FormatTreeProgram.

@@ -5,20 +5,15 @@
 
 #include "core/base/diagnostic.h"
 #include "core/exp/experiment.h"
+#include "core/gp/registry.h"
 #include "core/sim/world_file.h"
+#include "tests/exp/exp_test_util.h"
 #include "tests/sim/sim_test_util.h"
 
 using namespace kgp;
 using namespace kgp::exp;
 
 namespace {
-
-bool ReadFromDisk(const std::string& path, std::string* text, std::string* error) {
-  std::string full = sim::testing::SourcePath(path);
-  *text = sim::testing::ReadText(full);
-  if (text->empty()) *error = "cannot open '" + path + "'";
-  return !text->empty();
-}
 
 // Reads files from a map instead of the disk.
 FileReader FromMap(std::map<std::string, std::string> files) {
@@ -47,18 +42,22 @@ std::string FirstError(const std::string& text, std::vector<std::string> setting
 
 }  // namespace
 
-TEST_CASE("every asset experiment loads", "[exp]") {
-  for (const char* name : {"obstacle_tree", "obstacle_linear", "wall_tree", "wall_linear", "light_tree", "light_linear"}) {
-    INFO(name);
-    std::string file = std::string("assets/experiments/") + name + ".json";
-    ExperimentDef def;
-    base::Diagnostics ds;
-    REQUIRE(LoadExperiment(sim::testing::ReadText(sim::testing::SourcePath(file)), file, ReadFromDisk, {}, &def, &ds));
-    CHECK(ds.empty());
-    CHECK(!def.world.robots.empty());
-    CHECK(def.testWorlds.size() == 1);
-    CHECK(!def.task.source.empty());
-    CHECK(def.task.cases.size() == 3);
+TEST_CASE("every asset experiment loads: each method on each task", "[exp]") {
+  for (const std::string& method : gp::MethodNames()) {
+    for (const char* task : {"obstacle", "wall", "light"}) {
+      std::string file = "assets/experiments/" + std::string(task) + "_" + method + ".json";
+      INFO(file);
+      ExperimentDef def;
+      base::Diagnostics ds;
+      REQUIRE(LoadExperiment(sim::testing::ReadText(sim::testing::SourcePath(file)), file, testing::ReadFromRepo, {},
+                             &def, &ds));
+      CHECK(ds.empty());
+      CHECK(def.method == method);
+      CHECK(!def.world.robots.empty());
+      CHECK(def.testWorlds.size() == 1);
+      CHECK(!def.task.source.empty());
+      CHECK(def.task.cases.size() == 3);
+    }
   }
 }
 

@@ -2,45 +2,21 @@
 
 #include <string>
 
-#include "core/base/hash.h"
 #include "core/exp/experiment.h"
 #include "core/exp/run.h"
 #include "core/gp/registry.h"
 #include "core/sim/sim_run.h"
 #include "core/sim/world.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/exp/exp_test_util.h"
 
 using namespace kgp;
+using exp::testing::CheckResumedRunMatches;
+using exp::testing::LoadAsset;
+using exp::testing::ReadFromRepo;
+using exp::testing::RunToEnd;
+using exp::testing::StatsHash;
 
 namespace {
-
-bool ReadFromRepo(const std::string& path, std::string* text, std::string* error) {
-  *text = sim::testing::ReadText(sim::testing::SourcePath(path));
-  if (text->empty()) *error = "cannot open '" + path + "'";
-  return !text->empty();
-}
-
-exp::ExperimentDef LoadAsset(const std::string& name, std::vector<std::string> settings = {}) {
-  std::string file = "assets/experiments/" + name + ".json", text, error;
-  REQUIRE(ReadFromRepo(file, &text, &error));
-  exp::ExperimentDef def;
-  base::Diagnostics ds;
-  REQUIRE(exp::LoadExperiment(text, file, ReadFromRepo, settings, &def, &ds));
-  return def;
-}
-
-std::string StatsHash(const exp::ExperimentDef& def) {
-  base::Diagnostics ds;
-  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
-  REQUIRE(run);
-  run->Start();
-  while (!run->Finished()) run->RunGeneration();
-  base::Hasher h;
-  h.Add(run->StatsCsv());
-  h.Add(run->BestController().dump());
-  h.Add(run->World().StateHash());
-  return h.HexDigest();
-}
 
 // Mean collision fraction and distance of a controller over a few noise seeds of a world.
 struct Behaviour {
@@ -90,22 +66,8 @@ TEST_CASE("elitism changes the run and is reproducible", "[exp]") {
 }
 
 TEST_CASE("a run resumed from a snapshot ends like an uninterrupted run", "[exp]") {
-  exp::ExperimentDef def = LoadAsset("wall_tree", {"evolution.population=20", "evolution.generations=6",
-                                                   "evolution.steps_per_eval=5"});
-  base::Diagnostics ds;
-  std::unique_ptr<exp::Run> whole = exp::Run::Create(def, &ds);
-  whole->Start();
-  base::Json snapshot;
-  while (!whole->Finished()) {
-    whole->RunGeneration();
-    if (whole->Generation() == 2) snapshot = base::Json::parse(whole->Snapshot().dump());
-  }
-  std::unique_ptr<exp::Run> resumed = exp::Run::Create(def, &ds);
-  REQUIRE(resumed->Resume(snapshot, &ds));
-  while (!resumed->Finished()) resumed->RunGeneration();
-  CHECK(resumed->StatsCsv() == whole->StatsCsv());
-  CHECK(resumed->BestController() == whole->BestController());
-  CHECK(resumed->Snapshot() == whole->Snapshot());
+  CheckResumedRunMatches(
+      LoadAsset("wall_tree", {"evolution.population=20", "evolution.generations=6", "evolution.steps_per_eval=5"}), 2);
 }
 
 // Learning is real: the champion after 100 generations avoids obstacles on the held-out test
@@ -114,11 +76,7 @@ TEST_CASE("evolution learns obstacle avoidance", "[exp][slow]") {
   Behaviour first, last;
   const int seeds = 10;
   for (int seed = 1; seed <= seeds; ++seed) {
-    exp::ExperimentDef def = LoadAsset("obstacle_tree", {"seed=" + std::to_string(seed)});
-    base::Diagnostics ds;
-    std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
-    run->Start();
-    while (!run->Finished()) run->RunGeneration();
+    std::unique_ptr<exp::Run> run = RunToEnd(LoadAsset("obstacle_tree", {"seed=" + std::to_string(seed)}));
     Behaviour b0 = Measure(run->Experiment(), run->History().front().bestProgram, 2000);
     Behaviour bn = Measure(run->Experiment(), run->History().back().bestProgram, 2000);
     first.collisions += b0.collisions / seeds;

@@ -1,8 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
-
-#include "core/base/hash.h"
 #include "core/gp/linear_method.h"
 #include "core/gp/registry.h"
 #include "core/gp/tree_method.h"
@@ -14,58 +11,11 @@ using namespace kgp::gp::testing;
 
 namespace {
 
-// A tournament's worth of indices: 4 distinct individuals.
-void DrawFour(base::Rng& rng, int size, int out[4]) {
-  for (int k = 0; k < 4; ++k) {
-    bool fresh = false;
-    while (!fresh) {
-      out[k] = static_cast<int>(base::UniformInt(rng, static_cast<std::uint32_t>(size)));
-      fresh = true;
-      for (int j = 0; j < k; ++j) fresh = fresh && out[j] != out[k];
-    }
-  }
-}
-
-// The obstacle-avoidance motor part, in integers: |m1| + |m2| − |m1 − m2|.
-std::int64_t Score(ProgramOutputs o) {
-  std::int64_t a = o.m1, b = o.m2;
-  return std::llabs(a) + std::llabs(b) - std::llabs(a - b);
-}
-
-// Tournaments like the evolution loop's: run four, breed the best two into the worst two.
-// Hashes every output, every final program text and measure.
+// A population of `population` from `seed`, then random tournaments (TournamentHash).
 std::string Tournaments(Method* m, std::uint64_t seed, int population, int tournaments) {
   base::Rng rng = base::MakeRng(seed, "gp.test");
   m->Initialize(rng, population);
-  base::Hasher h;
-  for (int t = 0; t < tournaments; ++t) {
-    int idx[4];
-    DrawFour(rng, population, idx);
-    ProgramInputs in = RandomInputs(rng);
-    std::int64_t score[4];
-    for (int k = 0; k < 4; ++k) {
-      ProgramOutputs o = m->Run(idx[k], in);
-      h.Add(o.m1);
-      h.Add(o.m2);
-      score[k] = Score(o);
-    }
-    int order[4] = {0, 1, 2, 3};  // best first; ties by position
-    for (int i = 1; i < 4; ++i)
-      for (int j = i; j > 0 && score[order[j]] > score[order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
-    m->Breed(rng, idx[order[0]], idx[order[1]], idx[order[2]], idx[order[3]], {});
-  }
-  for (int i = 0; i < population; ++i) {
-    h.Add(m->ProgramText(i));
-    h.Add(m->Measure(i).size);
-  }
-  return h.HexDigest();
-}
-
-base::Json ParseJsonOrFail(const std::string& text) {
-  base::Json j;
-  base::Diagnostics ds;
-  REQUIRE(base::ParseJson(text, &j, &ds));
-  return j;
+  return TournamentHash(m, rng, tournaments, HashedMeasures::kSize);
 }
 
 std::string LoadError(Method* m, const std::string& jsonText) {
@@ -81,29 +31,18 @@ std::string LoadError(Method* m, const std::string& jsonText) {
 // ---------------------------------------------------------------------------------------------
 
 TEST_CASE("method parameters resolve to every default and read back", "[gp]") {
-  base::Diagnostics ds;
-  auto tree = CreateMethod("tree", base::Json(), "/method", &ds);
-  REQUIRE(tree);
-  CHECK(tree->Params() == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8, "max_size": 256,
-      "crossover_probability": 0.9, "crossover_points": "koza", "subtree_mutation_probability": 0,
+  CHECK(ResolvedParams("tree", base::Json()) == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8,
+      "max_size": 256, "crossover_probability": 0.9, "crossover_points": "koza", "subtree_mutation_probability": 0,
       "mutation_depth": 3})J"));
-  auto linear = CreateMethod("linear", base::Json::object(), "/method", &ds);
-  REQUIRE(linear);
-  CHECK(linear->Params() == ParseJsonOrFail(R"J({"max_instructions": 32, "crossover_probability": 0.9,
-      "mutation_probability": 0.05, "memory": false})J"));
-  CHECK(ds.empty());
+  CHECK(ResolvedParams("linear", base::Json::object()) == ParseJsonOrFail(R"J({"max_instructions": 32,
+      "crossover_probability": 0.9, "mutation_probability": 0.05, "memory": false})J"));
 
   base::Json custom = ParseJsonOrFail(R"J({"init": "ramped", "max_depth": 10, "init_depth": 6,
       "crossover_points": "uniform", "subtree_mutation_probability": 0.1})J");
-  auto t2 = CreateMethod("tree", custom, "/method", &ds);
-  REQUIRE(t2);
-  base::Json resolved = t2->Params();
+  base::Json resolved = ResolvedParams("tree", custom);
   CHECK(resolved["init"] == "ramped");
   CHECK(resolved["max_size"] == 256);
-  auto t3 = CreateMethod("tree", resolved, "/method", &ds);
-  REQUIRE(t3);
-  CHECK(t3->Params() == resolved);
-  CHECK(MethodNames() == std::vector<std::string>{"tree", "linear"});
+  CHECK(MethodNames() == std::vector<std::string>{"tree", "linear", "adf", "ma", "arl"});
 }
 
 TEST_CASE("bad method parameters are located by JSON path", "[gp]") {
@@ -125,9 +64,10 @@ TEST_CASE("bad method parameters are located by JSON path", "[gp]") {
   CHECK(error("linear", R"J({"memory": 1})J") == "/method/memory: expected true or false, found a number");
   CHECK(error("linear", R"J({"max_instructions": 0})J") == "/method/max_instructions: value 0 is out of range [1, 4096]");
   CHECK(error("linear", R"J({"max_depth": 8})J") == "/method/max_depth: unknown key 'max_depth'");
-  CHECK(error("tre", "{}") == "/method: unknown method 'tre' (did you mean 'tree'?); the methods are tree, linear");
-  CHECK(error("Linear", "{}") == "/method: unknown method 'Linear' (did you mean 'linear'?); the methods are tree, linear");
-  CHECK(error("adf", "{}") == "/method: unknown method 'adf'; the methods are tree, linear");
+  const std::string all = "; the methods are tree, linear, adf, ma, arl";
+  CHECK(error("tre", "{}") == "/method: unknown method 'tre' (did you mean 'tree'?)" + all);
+  CHECK(error("Linear", "{}") == "/method: unknown method 'Linear' (did you mean 'linear'?)" + all);
+  CHECK(error("genetic", "{}") == "/method: unknown method 'genetic'" + all);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -205,16 +145,8 @@ TEST_CASE("a tree population saves and loads exactly", "[gp]") {
   base::Rng rng(34);
   m.Initialize(rng, 12);
   for (int n = 0; n < 30; ++n) m.Breed(rng, n % 12, (n + 1) % 12, (n + 2) % 12, (n + 3) % 12, {});
-  base::Json saved = m.Save();
-  CHECK(saved["method"] == "tree");
-  CHECK(saved["population"].size() == 12);
   TreeMethod other;
-  base::Diagnostics ds;
-  REQUIRE(other.Load(ParseJsonOrFail(base::DumpJson(saved)), &ds));
-  CHECK(ds.empty());
-  REQUIRE(other.PopulationSize() == 12);
-  for (int i = 0; i < 12; ++i) CHECK(other.Individual(i) == m.Individual(i));
-  CHECK(other.Save() == saved);
+  CheckSaveAndLoad(m, &other);
 }
 
 TEST_CASE("corrupt tree populations are rejected with located errors", "[gp]") {
@@ -308,12 +240,8 @@ TEST_CASE("a linear population saves and loads exactly", "[gp]") {
   LinearMethod m;
   base::Rng rng(43);
   m.Initialize(rng, 10);
-  base::Json saved = m.Save();
   LinearMethod other;
-  base::Diagnostics ds;
-  REQUIRE(other.Load(ParseJsonOrFail(base::DumpJson(saved)), &ds));
-  for (int i = 0; i < 10; ++i) CHECK(other.Individual(i) == m.Individual(i));
-  CHECK(other.Save() == saved);
+  CheckSaveAndLoad(m, &other);
 }
 
 TEST_CASE("corrupt linear populations are rejected with located errors", "[gp]") {
