@@ -1,5 +1,5 @@
-# KheperaGP: one build for native (kgp, tests) and WebAssembly (core tests under node; the
-# viewer later). Configure through the presets: `cmake --preset native` / `cmake --preset web`.
+# KheperaGP: one build for native (kgp, kgp-gui, tests) and WebAssembly (core tests under node;
+# the viewer web app). Configure through the presets: `cmake --preset native` / `cmake --preset web`.
 cmake_minimum_required(VERSION 3.22)
 project(KheperaGP VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -14,6 +14,7 @@ endif()
 option(KGP_ENABLE_ASSERTS "Keep KGP_ASSERT on in optimised builds" ON)
 option(KGP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(KGP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(KGP_BUILD_VIEWER "Build the Dear ImGui viewer (web app with Emscripten, kgp-gui natively)" ON)
 
 set(KGP_THIRD_PARTY_DIR "${CMAKE_SOURCE_DIR}/third_party" CACHE PATH "Unpacked Debian source packages")
 
@@ -37,6 +38,9 @@ set(KGP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
 add_subdirectory(core)
 add_subdirectory(native)
+if(EMSCRIPTEN AND KGP_BUILD_VIEWER)
+  add_subdirectory(web)
+endif()
 if(KGP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -31,3 +31,16 @@ add_library(box2d STATIC ${BOX2D_SOURCES} "${CMAKE_SOURCE_DIR}/cmake/box2d_det_t
 target_include_directories(box2d SYSTEM PUBLIC "${BOX2D_DIR}/include")
 target_include_directories(box2d PRIVATE "${BOX2D_DIR}/src" "${CMAKE_SOURCE_DIR}")
 target_link_libraries(box2d PUBLIC kgp_base)
+
+# Dear ImGui 1.86 for the viewer: the library itself and its std::string helpers. The platform
+# backends (GLFW, OpenGL 3) are compiled by the shells that use them (web/, native/gui/).
+if(KGP_BUILD_VIEWER)
+  set(IMGUI_DIR "${KGP_THIRD_PARTY_DIR}/imgui-1.86")
+  if(NOT EXISTS "${IMGUI_DIR}/imgui.cpp")
+    message(FATAL_ERROR "third_party/imgui-1.86 is missing: run scripts/setup first")
+  endif()
+  add_library(imgui STATIC "${IMGUI_DIR}/imgui.cpp" "${IMGUI_DIR}/imgui_draw.cpp" "${IMGUI_DIR}/imgui_tables.cpp"
+                           "${IMGUI_DIR}/imgui_widgets.cpp" "${IMGUI_DIR}/misc/cpp/imgui_stdlib.cpp")
+  target_include_directories(imgui SYSTEM PUBLIC "${IMGUI_DIR}")
+  target_compile_definitions(imgui PUBLIC IMGUI_DISABLE_OBSOLETE_FUNCTIONS)
+endif()

@@ -1,4 +1,5 @@
 # The portable core: no platform includes (no GL, GLFW, emscripten, <filesystem>).
+# kgp_viewer (viewer/) adds the Dear ImGui panels on top of it; it includes no backend either.
 # kgp_base has no dependencies (Box2D's trig hooks link against it); kgp_core is the rest.
 
 file(GLOB KGP_BASE_SOURCES CONFIGURE_DEPENDS base/*.cpp)
@@ -12,3 +13,11 @@ file(GLOB KGP_CORE_SOURCES CONFIGURE_DEPENDS sim/*.cpp expr/*.cpp gp/*.cpp exp/*
 add_library(kgp_core STATIC ${KGP_CORE_SOURCES})
 target_link_libraries(kgp_core PUBLIC kgp_base box2d)
 target_compile_options(kgp_core PRIVATE ${KGP_WARNINGS})
+
+# The viewer: Dear ImGui windows over exp::Run; the shells supply the window and the backends.
+if(KGP_BUILD_VIEWER)
+  file(GLOB KGP_VIEWER_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
+  add_library(kgp_viewer STATIC ${KGP_VIEWER_SOURCES})
+  target_link_libraries(kgp_viewer PUBLIC kgp_core imgui)
+  target_compile_options(kgp_viewer PRIVATE ${KGP_WARNINGS})
+endif()

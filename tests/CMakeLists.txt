@@ -2,7 +2,7 @@
 # case per ctest entry) and with Emscripten (one ctest entry running the binary under node).
 
 file(GLOB KGP_TEST_SOURCES CONFIGURE_DEPENDS */*.cpp)
-list(FILTER KGP_TEST_SOURCES EXCLUDE REGEX "/(fuzz|web|cli)/")
+list(FILTER KGP_TEST_SOURCES EXCLUDE REGEX "/(fuzz|web|cli|viewer)/")
 add_executable(kgp_tests catch_main.cpp ${KGP_TEST_SOURCES})
 target_link_libraries(kgp_tests PRIVATE kgp_core)
 target_compile_definitions(kgp_tests PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -15,6 +15,36 @@ else()
   set(KGP_CLI_COMMAND $<TARGET_FILE:kgp>)
 endif()
 add_test(NAME cli.kgp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
+
+# The viewer's logic (no window): its own binary, since it links Dear ImGui.
+if(KGP_BUILD_VIEWER)
+  file(GLOB KGP_VIEWER_TEST_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
+  add_executable(kgp_viewer_tests catch_main.cpp ${KGP_VIEWER_TEST_SOURCES})
+  target_link_libraries(kgp_viewer_tests PRIVATE kgp_viewer)
+  target_compile_definitions(kgp_viewer_tests PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(kgp_viewer_tests PRIVATE ${KGP_WARNINGS})
+  if(EMSCRIPTEN)
+    target_link_options(kgp_viewer_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1)
+    add_test(NAME wasm.kgp_viewer_tests COMMAND node --no-experimental-fetch $<TARGET_FILE:kgp_viewer_tests>)
+  else()
+    add_test(NAME native.kgp_viewer_tests COMMAND kgp_viewer_tests)
+  endif()
+endif()
+
+# The browser tests (tests/web, node's test runner + playwright-core + Chromium) against this
+# build's web app, and the desktop smoke test of kgp-gui under Xvfb.
+set(KGP_NATIVE_KGP "${CMAKE_SOURCE_DIR}/build/native/kgp" CACHE FILEPATH
+    "A native kgp the browser tests compare with (the WebAssembly kgp under node if missing)")
+if(EMSCRIPTEN AND KGP_BUILD_VIEWER)
+  add_test(NAME web.browser COMMAND node --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/web/)
+  set_tests_properties(web.browser PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "KGP_WEB_DIR=${CMAKE_BINARY_DIR}/app;KGP_NATIVE_KGP=${KGP_NATIVE_KGP};KGP_WASM_KGP=$<TARGET_FILE:kgp>;KGP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+if(TARGET kgp-gui)
+  add_test(NAME gui.smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/kgp_gui_smoke.sh ${CMAKE_SOURCE_DIR}
+                                  $<TARGET_FILE:kgp-gui>)
+  set_tests_properties(gui.smoke PROPERTIES TIMEOUT 300)
+endif()
 
 if(EMSCRIPTEN)
   target_link_options(kgp_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1

@@ -46,6 +46,26 @@ const gp::Stats& Run::RunGeneration() {
   return history_.back();
 }
 
+bool Run::RunSteps(int maxSteps, int* stepsTaken) {
+  gp::Stats stats;
+  if (!evolution_->RunSteps(maxSteps, &stats, stepsTaken)) return false;
+  history_.push_back(std::move(stats));
+  return true;
+}
+
+double Run::GenerationProgress() const {
+  return static_cast<double>(evolution_->TournamentsDone()) / evolution_->TournamentsPerGeneration();
+}
+
+bool Run::SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics) {
+  expr::Program program;
+  if (!expr::Compile(source, def_.task.params, &program, diagnostics)) return false;
+  fitness_ = std::move(program);  // the evolution keeps pointing at fitness_
+  def_.task.source = source;
+  def_.task.fitnessFile.clear();
+  return true;
+}
+
 std::string Run::StatsCsv() const {
   std::string csv = gp::StatsCsvHeader();
   for (const gp::Stats& s : history_) csv += gp::StatsCsvRow(s);

@@ -6,6 +6,10 @@
 //   run->Start();
 //   while (!run->Finished()) run->RunGeneration();
 //   write run->StatsCsv(), run->BestController(), ...
+//
+// Interactive clients advance in slices instead (`run->RunSteps(budget)` once per frame) and
+// may edit World() or replace the fitness script between slices; the results of an unedited
+// run do not depend on how it was sliced.
 #ifndef KGP_EXP_RUN_H
 #define KGP_EXP_RUN_H
 
@@ -36,6 +40,16 @@ class Run {
   void Start();
   /// Runs the next generation and records its statistics.
   const gp::Stats& RunGeneration();
+  /// Advances by at most `maxSteps` control steps (>= 1), stopping early at the end of a
+  /// generation; true when a generation finished (its row is then History().back()).
+  /// `stepsTaken` (may be null) receives the control steps made.
+  bool RunSteps(int maxSteps, int* stepsTaken = nullptr);
+  /// Fraction of the current generation done, 0 .. 1 (for progress displays).
+  double GenerationProgress() const;
+  /// Recompiles the fitness script with the task's param overrides and, if it compiles, makes
+  /// the running evolution use it from the next step (Experiment().task.source follows). On
+  /// errors the old script stays in force and false is returned with the diagnostics.
+  bool SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics);
   bool Finished() const { return Generation() >= def_.generations; }
   int Generation() const { return evolution_->Generation(); }
 
@@ -52,7 +66,8 @@ class Run {
   /// best.json: the last generation's best individual as a controller/1 document.
   base::Json BestController() const;
 
-  /// The state between generations, enough to continue exactly (with the history so far).
+  /// The state between generations, enough to continue exactly (with the history so far);
+  /// a generation that RunSteps has begun is not included.
   base::Json Snapshot() const;
   /// Continues from a Snapshot() of a run of the same experiment.
   bool Resume(const base::Json& snapshot, base::Diagnostics* errors);

@@ -67,6 +67,7 @@ void Evolution::Initialize() {
   method_->Initialize(selection_, params_.population);
   records_.assign(static_cast<std::size_t>(params_.population), Record{});
   generation_ = 0;
+  pending_ = Pending{};
   rescueAnchor_ = world_->Robot(world_->RobotAt(0)).pose.pos;
   rescueSince_ = world_->StepCount();
 }
@@ -103,44 +104,52 @@ void Evolution::MaybeRescue(Stats* stats) {
   rescueSince_ = world_->StepCount();
 }
 
-double Evolution::Evaluate(int index, Stats* stats) {
+// One control step of individual `index` driving the evolved robot; returns its fitness.
+double Evolution::EvaluateStep(int index, Stats* stats) {
   sim::RobotId robot = world_->RobotAt(0);
   const double maxCommand = world_->Khepera().maxCommand;
-  double sum = 0;
-  for (int step = 0; step < params_.stepsPerEval; ++step) {
-    ProgramOutputs out = method_->Run(index, ProgramInputsFor(world_->Robot(robot).sensors));
-    world_->SetMotors(robot, ScaleOutputs(out, params_.motorDivisor, maxCommand));
-    StepOthers();
-    world_->Step();
-    const sim::RobotState& r = world_->Robot(robot);
-    if (r.collided) ++stats->collisions;
-    std::int64_t before = nonFinite_.count;
-    sum += expr::EvaluateFitness(*fitness_, FitnessInputsFor(r, params_.measuredMotors), &nonFinite_);
-    stats->nonFinite += nonFinite_.count - before;
-    if (params_.rescue) MaybeRescue(stats);
-  }
-  return sum / params_.stepsPerEval;
+  ProgramOutputs out = method_->Run(index, ProgramInputsFor(world_->Robot(robot).sensors));
+  world_->SetMotors(robot, ScaleOutputs(out, params_.motorDivisor, maxCommand));
+  StepOthers();
+  world_->Step();
+  const sim::RobotState& r = world_->Robot(robot);
+  if (r.collided) ++stats->collisions;
+  std::int64_t before = nonFinite_.count;
+  double fitness = expr::EvaluateFitness(*fitness_, FitnessInputsFor(r, params_.measuredMotors), &nonFinite_);
+  stats->nonFinite += nonFinite_.count - before;
+  if (params_.rescue) MaybeRescue(stats);
+  return fitness;
 }
 
-void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations) {
-  // Draw distinct contestants (a partial Fisher-Yates over the indices).
+// Draws the tournament's distinct contestants (a partial Fisher-Yates over the indices).
+void Evolution::DrawContestants() {
   std::vector<int> pool(static_cast<std::size_t>(method_->PopulationSize()));
   for (std::size_t i = 0; i < pool.size(); ++i) pool[i] = static_cast<int>(i);
-  std::vector<Contestant> contestants;
+  pending_.contestants.clear();
   for (int k = 0; k < params_.tournament; ++k) {
     std::uint32_t pick = k + base::UniformInt(selection_, static_cast<std::uint32_t>(pool.size() - k));
     std::swap(pool[k], pool[pick]);
-    contestants.push_back({pool[k], 0});
+    pending_.contestants.push_back({pool[k], 0});
   }
-  for (Contestant& c : contestants) {
-    c.fitness = Evaluate(c.index, stats);
-    if (*evaluations == 0 || c.fitness > stats->bestFitness) stats->bestFitness = c.fitness;
-    *fitnessSum += c.fitness;
-    ++*evaluations;
-    Record& record = records_[static_cast<std::size_t>(c.index)];
-    record.sum += c.fitness;
-    ++record.count;
-  }
+  pending_.contestant = 0;
+  pending_.step = 0;
+  pending_.stepSum = 0;
+}
+
+// A contestant's evaluation is over: its fitness enters the statistics and its record.
+void Evolution::ScoreContestant(Contestant* c) {
+  Pending& p = pending_;
+  c->fitness = p.stepSum / params_.stepsPerEval;
+  if (p.evaluations == 0 || c->fitness > p.stats.bestFitness) p.stats.bestFitness = c->fitness;
+  p.fitnessSum += c->fitness;
+  ++p.evaluations;
+  Record& record = records_[static_cast<std::size_t>(c->index)];
+  record.sum += c->fitness;
+  ++record.count;
+}
+
+void Evolution::BreedTournament() {
+  std::vector<Contestant>& contestants = pending_.contestants;
   // Best first; ties keep the draw order, so the ranking is the same on every platform.
   std::stable_sort(contestants.begin(), contestants.end(),
                    [](const Contestant& a, const Contestant& b) { return a.fitness > b.fitness; });
@@ -157,6 +166,7 @@ void Evolution::RunTournament(Stats* stats, double* fitnessSum, int* evaluations
                  contestants[n - 2].index, context);
   records_[static_cast<std::size_t>(contestants[n - 1].index)] = Record{};
   records_[static_cast<std::size_t>(contestants[n - 2].index)] = Record{};
+  contestants.clear();
 }
 
 int Evolution::Champion() const {
@@ -220,16 +230,43 @@ void Evolution::FinishGeneration(Stats* stats) {
   world_->ResetPhysics();
 }
 
+bool Evolution::RunSteps(int maxSteps, Stats* finished, int* stepsTaken) {
+  KGP_ASSERT(maxSteps >= 1);
+  Pending& p = pending_;
+  if (!p.active) {
+    p = Pending{};
+    p.active = true;
+    p.stats.generation = generation_;
+  }
+  int steps = 0;
+  const int tournaments = params_.population / 2;
+  while (p.tournament < tournaments && steps < maxSteps) {
+    if (p.contestants.empty()) DrawContestants();
+    Contestant& c = p.contestants[p.contestant];
+    p.stepSum += EvaluateStep(c.index, &p.stats);
+    ++steps;
+    if (++p.step < params_.stepsPerEval) continue;
+    ScoreContestant(&c);
+    p.step = 0;
+    p.stepSum = 0;
+    if (++p.contestant < p.contestants.size()) continue;
+    BreedTournament();
+    ++p.tournament;
+  }
+  if (stepsTaken) *stepsTaken = steps;
+  if (p.tournament < tournaments) return false;
+  p.stats.avgFitness = p.evaluations > 0 ? p.fitnessSum / p.evaluations : 0;
+  FinishGeneration(&p.stats);
+  ++generation_;
+  *finished = std::move(p.stats);
+  p = Pending{};
+  return true;
+}
+
 Stats Evolution::RunGeneration() {
   Stats stats;
-  stats.generation = generation_;
-  double fitnessSum = 0;
-  int evaluations = 0;
-  const int tournaments = params_.population / 2;
-  for (int t = 0; t < tournaments; ++t) RunTournament(&stats, &fitnessSum, &evaluations);
-  stats.avgFitness = evaluations > 0 ? fitnessSum / evaluations : 0;
-  FinishGeneration(&stats);
-  ++generation_;
+  while (!RunSteps(1 << 30, &stats)) {
+  }
   return stats;
 }
 
@@ -331,6 +368,7 @@ bool Evolution::RestoreState(const base::Json& state, base::Diagnostics* errors)
       return fail("/controllers/" + std::to_string(i), "malformed controller state");
   }
   generation_ = gen->get<int>();
+  pending_ = Pending{};
   selection_ = selection;
   rescueRng_ = rescue;
   rescueAnchor_ = {(*anchor)[0].get<double>(), (*anchor)[1].get<double>()};

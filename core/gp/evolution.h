@@ -71,8 +71,17 @@ class Evolution {
 
   /// A fresh random population (call once before the first generation).
   void Initialize();
-  /// Runs one generation and returns its statistics row.
+  /// Runs one generation (the rest of the current one, if RunSteps began it) and returns its
+  /// statistics row.
   Stats RunGeneration();
+  /// Advances by at most `maxSteps` control steps of the evolved robot (>= 1), stopping early
+  /// at the end of a generation. Returns true when a generation finished, with its statistics
+  /// in *finished. Any slicing gives the same run as RunGeneration; the world may be edited
+  /// between calls. `stepsTaken` (may be null) receives the control steps made.
+  bool RunSteps(int maxSteps, Stats* finished, int* stepsTaken = nullptr);
+  /// Tournaments completed in the current generation, and per generation.
+  int TournamentsDone() const { return pending_.tournament; }
+  int TournamentsPerGeneration() const { return params_.population / 2; }
   /// Generations completed so far.
   int Generation() const { return generation_; }
 
@@ -91,8 +100,23 @@ class Evolution {
   bool RestoreState(const base::Json& state, base::Diagnostics* errors);
 
  private:
-  double Evaluate(int index, Stats* stats);
-  void RunTournament(Stats* stats, double* fitnessSum, int* evaluations);
+  // The generation in progress, so that RunSteps can stop after any control step.
+  struct Pending {
+    bool active = false;
+    Stats stats;
+    double fitnessSum = 0;
+    int evaluations = 0;
+    int tournament = 0;                   // tournaments finished
+    std::vector<Contestant> contestants;  // drawn for the current tournament (empty: none yet)
+    std::size_t contestant = 0;           // the one driving now
+    int step = 0;                         // its steps done
+    double stepSum = 0;                   // its fitness summed over those steps
+  };
+
+  double EvaluateStep(int index, Stats* stats);
+  void DrawContestants();
+  void ScoreContestant(Contestant* c);
+  void BreedTournament();
   void StepOthers();
   void MaybeRescue(Stats* stats);
   void FinishGeneration(Stats* stats);
@@ -117,6 +141,7 @@ class Evolution {
     int count = 0;
   };
   std::vector<Record> records_;
+  Pending pending_;
 };
 
 }  // namespace kgp::gp

@@ -1,0 +1,356 @@
+#include "core/viewer/app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/base/det_math.h"
+#include "core/base/json.h"
+#include "core/viewer/detail/app_impl.h"
+#include "core/viewer/detail/panels.h"
+#include "imgui.h"
+
+namespace kgp::viewer {
+namespace {
+
+// Real-time multiples of the speed settings (turbo: as fast as the frame budget allows).
+const double kSpeedFactor[] = {1, 10, 100, 1000, 0};
+static_assert(sizeof kSpeedFactor / sizeof kSpeedFactor[0] == kSpeedCount, "ORDER: Speed");
+
+constexpr double kFrameBudget = 0.012;       // seconds of evolution per frame at × N speeds
+constexpr double kTurboBudget = 0.008;        // turbo: evolution per frame (a 60 Hz frame is 16.7 ms)
+constexpr double kTurboRenderBudget = 0.003;  // ... in the frames that are rendered
+constexpr int kChunkSteps = 64;              // control steps between clock checks
+constexpr double kTurboRenderInterval = 0.25;  // turbo redraws at most this often (and on input) ...
+constexpr double kTurboRenderShare = 0.10;     // ... and less often if drawing would take more of the time
+
+}  // namespace
+
+App::App(Host host) : impl_(std::make_unique<Impl>()), main_(std::make_unique<Session>()) {
+  impl_->host = std::move(host);
+  if (!impl_->host.now) impl_->host.now = [] { return ImGui::GetTime(); };
+  for (const Preset& p : impl_->host.presets)
+    if (p.file.find("obstacle_tree") != std::string::npos && LoadPreset("obstacle_tree")) return;
+  if (!impl_->host.presets.empty()) LoadPreset(impl_->host.presets.front().file);
+}
+
+App::~App() = default;
+
+bool App::LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
+  exp::ExperimentDef def;
+  base::Diagnostics ds;
+  if (!exp::LoadExperiment(text, file, impl_->host.readFile, {}, &def, &ds, base::UnknownKeys::kWarning) ||
+      !main_->Load(def, &ds)) {
+    errors->insert(errors->end(), ds.begin(), ds.end());
+    impl_->loadDiagnostics = ds;
+    Notify("The experiment did not load: " + (ds.empty() ? std::string("unknown error") : ds.front().message), true);
+    return false;
+  }
+  errors->insert(errors->end(), ds.begin(), ds.end());  // warnings (unknown keys)
+  impl_->loadDiagnostics = ds;
+  impl_->presetFile = file;
+  running_ = false;
+  goal_ = -1;
+  AfterLoad();
+  Notify(ds.empty() ? "Loaded " + def.name : "Loaded " + def.name + " with " + std::to_string(ds.size()) + " warning(s)");
+  return true;
+}
+
+bool App::LoadPreset(const std::string& name) {
+  for (const Preset& p : impl_->host.presets) {
+    if (p.file.find(name) == std::string::npos) continue;
+    base::Diagnostics ds;
+    return LoadExperimentText(p.text, p.file, &ds);
+  }
+  return false;
+}
+
+void App::AfterLoad() {
+  Impl& m = *impl_;
+  m.series.Clear();
+  m.fitnessText = m.appliedFitness = main_->Document().task.source;
+  m.fitnessDiagnostics.clear();
+  m.fitnessCompiles = true;
+  m.draft = exp::ResolvedExperimentJson(main_->Document());
+  m.draftDirty = false;
+  m.view.ResetView();
+  m.watch.reset();
+  m.stepCarry = 0;
+  if (m.compare) StartCompare(*this, m);
+}
+
+bool App::Reset() {
+  base::Diagnostics ds;
+  if (!main_->Reset(&ds)) return false;
+  impl_->series.Clear();
+  impl_->stepCarry = 0;
+  goal_ = -1;
+  if (impl_->compare) StartCompare(*this, *impl_);
+  Notify("Reset to generation 0");
+  return true;
+}
+
+void App::Step(int steps) {
+  running_ = false;
+  if (impl_->compare) {
+    for (auto& c : impl_->compareRuns) c->session.Advance(steps);
+    return;
+  }
+  int done = 0;
+  while (done < steps) {  // across generation ends
+    int taken = 0;
+    main_->Advance(steps - done, &taken);
+    done += taken;
+  }
+}
+
+void App::RunGenerations(int count) {
+  if (count <= 0) return;
+  if (goal_ < 0) speedBeforeGoal_ = speed_;
+  goal_ = LeadGeneration() + count;
+}
+
+// The generation the controls count in: the main run's, or in compare mode the slowest run's.
+int App::LeadGeneration() const {
+  if (!impl_->compare || impl_->compareRuns.empty()) return main_->Run().Generation();
+  int lead = impl_->compareRuns.front()->session.Run().Generation();
+  for (const auto& c : impl_->compareRuns) lead = std::min(lead, c->session.Run().Generation());
+  return lead;
+}
+
+void App::SetCompare(bool on) {
+  impl_->compare = on;
+  goal_ = -1;
+  if (on) StartCompare(*this, *impl_);
+  else impl_->compareRuns.clear();
+}
+
+bool App::Comparing() const { return impl_->compare; }
+
+std::string App::CompareStateJson() const {
+  base::Json runs = base::Json::array();
+  for (const auto& c : impl_->compareRuns) {
+    const exp::Run& run = c->session.Run();
+    runs.push_back({{"method", run.Experiment().method},
+                    {"generation", run.Generation()},
+                    {"bestFitness", run.History().empty() ? 0.0 : run.History().back().bestFitness},
+                    {"statsCsv", run.StatsCsv()}});
+  }
+  return base::DumpJson(runs);
+}
+
+void App::WatchBest() { StartWatch(*this, *impl_); }
+
+bool App::ApplyFitness(const std::string& source, base::Diagnostics* diagnostics) {
+  if (!main_->SetFitnessSource(source, diagnostics)) return false;
+  for (auto& c : impl_->compareRuns) {
+    base::Diagnostics ignored;
+    c->session.SetFitnessSource(source, &ignored);
+  }
+  impl_->appliedFitness = impl_->fitnessText = source;
+  impl_->draft = exp::ResolvedExperimentJson(main_->Document());
+  Notify("The new fitness function is in force from the next step");
+  return true;
+}
+
+void App::Notify(const std::string& message, bool error) {
+  impl_->status = message;
+  impl_->statusError = error;
+}
+
+std::string App::StatsCsv() const { return main_->Run().StatsCsv(); }
+std::string App::ExperimentJson() const { return main_->ExperimentJson(); }
+std::string App::BestControllerJson() const { return base::DumpJson(main_->Run().BestController()); }
+
+bool App::WorldToScreen(double x, double y, float* sx, float* sy) const {
+  ImVec2 p = impl_->view.WorldToScreen({x, y});
+  *sx = p.x;
+  *sy = p.y;
+  return impl_->view.Visible();
+}
+
+AppState App::State() const {
+  AppState s;
+  const exp::Run& run = main_->Run();
+  s.generation = run.Generation();
+  if (!run.History().empty()) {
+    const gp::Stats& last = run.History().back();
+    s.bestFitness = last.bestFitness;
+    s.avgFitness = last.avgFitness;
+    s.entropy = last.entropy;
+  }
+  s.running = running_ || goal_ >= 0;
+  s.method = run.Experiment().method;
+  s.experiment = run.Experiment().name;
+  s.fps = impl_->fps;
+  s.stepsPerSecond = impl_->stepsPerSecond;
+  return s;
+}
+
+std::string App::StateJson() const {
+  AppState s = State();
+  base::Json robots = base::Json::array(), objects = base::Json::array();
+  const sim::World& world = main_->World();
+  for (std::size_t i = 0; i < world.RobotCount(); ++i) {
+    const sim::RobotState& r = world.Robot(world.RobotAt(i));
+    robots.push_back({{"x", r.pose.pos.x}, {"y", r.pose.pos.y}, {"heading", r.pose.heading * base::kRadToDeg}});
+  }
+  for (sim::ObjectId id : world.Objects()) {
+    const sim::ObjectDef& o = *world.FindObject(id);
+    objects.push_back({{"type", sim::ObjectTypeName(o.type)}, {"x", o.pos.x}, {"y", o.pos.y}, {"angle", o.angle}});
+  }
+  base::Json j = {{"generation", s.generation}, {"bestFitness", s.bestFitness}, {"avgFitness", s.avgFitness},
+                  {"entropy", s.entropy},       {"running", s.running},         {"method", s.method},
+                  {"experiment", s.experiment}, {"fps", s.fps},                 {"stepsPerSecond", s.stepsPerSecond},
+                  {"robots", robots},           {"objects", objects}};
+  return base::DumpJson(j);
+}
+
+// --- Frame ----------------------------------------------------------------------------------
+
+void App::Frame() {
+  Impl& m = *impl_;
+  const double now = m.host.now();
+  const double dt = m.lastFrame < 0 ? 0 : std::min(0.25, now - m.lastFrame);
+  m.lastFrame = now;
+  ScheduleFrame(now, dt);
+  HandleShortcuts();
+  Layout();
+  Evolve(dt);
+  DrawControls(*this, m);
+  DrawExperimentPanel(*this, m);
+  DrawFitnessEditor(*this, m);
+  if (m.compare) DrawCompare(*this, m);
+  else DrawWorldWindow(*this, m);
+  DrawPlots(*this, m);
+  DrawProgram(*this, m);
+  DrawInspector(*this, m);
+  if (m.watch) DrawWatch(*this, m, dt);
+  m.applyLayout = false;
+}
+
+// Counts frames per second and decides whether this frame is rendered: always, except in
+// turbo, where frames are rendered at most every kTurboRenderInterval and rarely enough that
+// drawing takes at most kTurboRenderShare of the time (and at once on any input).
+void App::ScheduleFrame(double now, double dt) {
+  Impl& m = *impl_;
+  ++m.fpsFrames;
+  if (m.fpsWindowStart < 0) m.fpsWindowStart = now;
+  if (now - m.fpsWindowStart >= 1) {
+    m.fps = m.fpsFrames / (now - m.fpsWindowStart);
+    m.fpsFrames = 0;
+    m.fpsWindowStart = now;
+  }
+  const bool turbo = goal_ >= 0 || (running_ && speed_ == Speed::kTurbo);
+  if (m.renderedLast && dt > 0) m.renderCost = m.renderCost * 0.7 + dt * 0.3;  // that frame, drawing included
+  const double interval = std::clamp(m.renderCost / kTurboRenderShare, kTurboRenderInterval, 2.0);
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.InputQueueCharacters.Size > 0;
+  m.renderDue = !turbo || input || now - m.lastRender >= interval;
+  if (m.renderDue) m.lastRender = now;
+  m.renderedLast = m.renderDue;
+}
+
+bool App::WantsRender() const { return impl_->renderDue; }
+
+// Space: play/pause, '.': one step, 'r': reset — unless a text field has the keyboard.
+void App::HandleShortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+  for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
+    switch (io.InputQueueCharacters[i]) {
+      case ' ': Running() ? Pause() : Play(); break;
+      case '.': Step(1); break;
+      case 'r': Reset(); break;
+      default: break;
+    }
+  }
+}
+
+void App::Evolve(double frameSeconds) {
+  Impl& m = *impl_;
+  const bool turbo = goal_ >= 0 || speed_ == Speed::kTurbo;
+  if (!running_ && goal_ < 0) return;
+  if (turbo) {
+    // Most turbo frames are not rendered: evolve for most of a 60 Hz frame. The few that are
+    // rendered leave the time to drawing.
+    AdvanceAll(1LL << 40, m.renderDue ? kTurboRenderBudget : kTurboBudget);
+    return;
+  }
+  const sim::World& world = main_->World();
+  m.stepCarry += kSpeedFactor[static_cast<int>(speed_)] * frameSeconds / world.StepSeconds();
+  long long wanted = static_cast<long long>(m.stepCarry);
+  m.stepCarry -= static_cast<double>(wanted);
+  AdvanceAll(wanted, kFrameBudget);
+  m.stepCarry = std::min(m.stepCarry, 1.0);  // what the budget cut off is dropped, not owed
+}
+
+// Advances the main run (or every compare run, the same steps each) by up to `wanted` control
+// steps within `budgetSeconds`, honouring a RunGenerations goal and the experiment's length.
+void App::AdvanceAll(long long wanted, double budgetSeconds) {
+  Impl& m = *impl_;
+  const double start = m.host.now();
+  long long done = 0;
+  while (done < wanted && m.host.now() - start < budgetSeconds) {
+    const int chunk = static_cast<int>(std::min<long long>(kChunkSteps, wanted - done));
+    int taken = 0;
+    bool finished = false;
+    if (m.compare) {
+      for (auto& c : m.compareRuns) finished = c->session.Advance(chunk, &taken) || finished;
+    } else {
+      finished = main_->Advance(chunk, &taken);
+    }
+    done += taken;
+    if (!finished) continue;
+    const int generation = LeadGeneration();
+    if (goal_ >= 0 && generation >= goal_) {
+      goal_ = -1;
+      running_ = false;
+      speed_ = speedBeforeGoal_;
+      break;
+    }
+    if (goal_ < 0 && !m.compare && main_->Run().Finished()) {
+      running_ = false;
+      Notify("Reached the experiment's " + std::to_string(main_->Run().Experiment().generations) +
+             " generations: raise evolution.generations to go on");
+      break;
+    }
+  }
+  if (m.rateWindowStart < 0) m.rateWindowStart = start;
+  m.rateSteps += done;
+  const double window = m.host.now() - m.rateWindowStart;
+  if (window >= 1) {
+    m.stepsPerSecond = m.rateSteps / window;
+    m.rateSteps = 0;
+    m.rateWindowStart = m.host.now();
+  }
+}
+
+// Windows are placed for the display size, and again whenever it changes.
+void App::Layout() {
+  Impl& m = *impl_;
+  ImGuiIO& io = ImGui::GetIO();
+  const float w = io.DisplaySize.x, h = io.DisplaySize.y;
+  if (w == m.layoutW && h == m.layoutH) return;
+  m.layoutW = w;
+  m.layoutH = h;
+  const float em = ImGui::GetFontSize(), gap = em * 0.3f;
+  const float left = std::max(em * 22, w * 0.24f), right = std::max(em * 24, w * 0.28f);
+  const float mid = std::max(em * 10, w - left - right - 4 * gap);
+  auto place = [&](const char* name, float x, float y, float ww, float hh) { m.layout[name] = ImVec4(x, y, ww, hh); };
+  m.applyLayout = true;
+  const float controlsH = em * 22.5f, fitnessH = h * 0.26f;
+  place("Controls", gap, gap, left, controlsH);
+  place("Experiment", gap, 2 * gap + controlsH, left, h - controlsH - fitnessH - 4 * gap);
+  place("Fitness function", gap, h - fitnessH - gap, left, fitnessH);
+  const float inspectorH = em * 12;
+  place("World", 2 * gap + left, gap, mid, h - inspectorH - 3 * gap);
+  place("Compare", 2 * gap + left, gap, mid, h - inspectorH - 3 * gap);
+  place("Inspector", 2 * gap + left, h - inspectorH - gap, mid, inspectorH);
+  const float programH = h * 0.32f;
+  place("Plots", 3 * gap + left + mid, gap, right, h - programH - 3 * gap);
+  place("Program", 3 * gap + left + mid, h - programH - gap, right, programH);
+  place("Watch the best", 2 * gap + left + mid * 0.45f, gap + em * 3, mid * 0.5f, mid * 0.5f);
+}
+
+}  // namespace kgp::viewer

@@ -1,0 +1,137 @@
+// viewer::App: the whole viewer — world view, controls, experiment panel, fitness editor,
+// plots, program view, "watch the best", compare mode and exports — as Dear ImGui windows.
+// Backend-free: a shell (web/, native/gui/) creates the ImGui context and the window, fills a
+// Host with what only it can do (files, downloads, share links, a clock), and calls Frame()
+// once per frame between ImGui::NewFrame() and ImGui::Render().
+//
+// Evolution is time-sliced: each frame advances the run by what the speed setting asks for
+// (real time × 1, × 10, ...), never past a per-frame time budget, so the UI stays responsive;
+// turbo evolves for as much of the frame as keeps the display above ~30 fps.
+#ifndef KGP_VIEWER_APP_H
+#define KGP_VIEWER_APP_H
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/diagnostic.h"
+#include "core/exp/experiment.h"
+#include "core/viewer/session.h"
+
+namespace kgp::viewer {
+
+/// One entry of the presets list: an assets/experiments/*.json file.
+struct Preset {
+  std::string file;  ///< its path, as the FileReader resolves it (e.g. "assets/experiments/x.json")
+  std::string text;  ///< its contents
+};
+
+/// What the shell provides. Every callback may be empty (the feature is then not offered).
+struct Host {
+  std::vector<Preset> presets;
+  exp::FileReader readFile;  ///< resolves the worlds and scripts experiments name
+  /// Offers `contents` as a file download / save (name is a suggestion, e.g. "stats.csv").
+  std::function<void(const std::string& name, const std::string& contents)> saveFile;
+  /// Asks the user for an experiment file; the shell calls App::LoadExperimentText with it.
+  std::function<void()> openFile;
+  /// Makes a share link of the experiment JSON and shows it.
+  std::function<void(const std::string& experimentJson)> shareLink;
+  /// Seconds on a monotonic clock (time budgets and fps only; never affects results).
+  std::function<double()> now;
+  std::string platform = "web";  ///< shown in the About line ("web" or "desktop")
+};
+
+/// Speed settings (ORDER: kSpeedNames in app.cpp).
+enum class Speed { kRealTime, kTimes10, kTimes100, kTimes1000, kTurbo };
+inline constexpr int kSpeedCount = 5;
+
+/// The numbers the HTML mirror and the test API report.
+struct AppState {
+  int generation = 0;
+  double bestFitness = 0, avgFitness = 0, entropy = 0;
+  bool running = false;
+  std::string method, experiment;
+  double fps = 0;
+  double stepsPerSecond = 0;  ///< control steps of evolution per wall-clock second, recently
+};
+
+class App {
+ public:
+  explicit App(Host host);
+  ~App();
+
+  /// Loads an experiment/1 document (unknown keys are warnings, missing ones take defaults)
+  /// and restarts; false with errors (nothing changed) if it does not load.
+  bool LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors);
+  /// Loads the preset whose file name contains `name` (e.g. "obstacle_tree"); false if none.
+  bool LoadPreset(const std::string& name);
+
+  /// Draws every window and advances the run(s) for this frame.
+  void Frame();
+  /// Whether the shell should render this frame's draw data: always, except in turbo, which
+  /// renders a few times a second so that evolution gets the frame (input is still handled
+  /// every frame).
+  bool WantsRender() const;
+
+  // --- Controls (buttons, shortcuts and the shell's test API call these) --------------------
+  void Play() { running_ = true; }
+  void Pause() { running_ = false, goal_ = -1; }
+  bool Reset();
+  /// Advances the paused run by `steps` control steps at once.
+  void Step(int steps);
+  /// Evolves at turbo speed until `count` more generations have finished, then pauses.
+  void RunGenerations(int count);
+  /// True while a RunGenerations goal is pending.
+  bool Busy() const { return goal_ >= 0; }
+  void SetSpeed(Speed speed) { speed_ = speed; }
+  Speed GetSpeed() const { return speed_; }
+  bool Running() const { return running_ || goal_ >= 0; }
+  /// Compare mode: every method on the current experiment, same seed, side by side (the
+  /// controls then drive all of them; State() keeps describing the main run).
+  void SetCompare(bool on);
+  bool Comparing() const;
+  /// Compare mode's runs as JSON: [{method, generation, bestFitness, statsCsv}, ...].
+  std::string CompareStateJson() const;
+  /// Opens "watch the best" with the current champion (after the first generation).
+  void WatchBest();
+  /// Replaces the fitness script of the running evolution (and of compare mode's runs).
+  bool ApplyFitness(const std::string& source, base::Diagnostics* diagnostics);
+
+  AppState State() const;
+  /// State() as the JSON the web test API returns: {generation, bestFitness, avgFitness,
+  /// entropy, running, method, experiment, fps, stepsPerSecond, robots: [{x, y, heading}],
+  /// objects: [{type, x, y, angle}]} (mm, degrees).
+  std::string StateJson() const;
+  Session& Main() { return *main_; }
+  std::string StatsCsv() const;
+  std::string ExperimentJson() const;
+  std::string BestControllerJson() const;
+  /// Where world point (mm) appears in the main world view, in framebuffer pixels.
+  bool WorldToScreen(double x, double y, float* sx, float* sy) const;
+
+  /// A message for the status line (errors of the last load, "link copied", ...).
+  void Notify(const std::string& message, bool error = false);
+
+  struct Impl;  // detail/app_impl.h
+
+ private:
+  void AfterLoad();
+  int LeadGeneration() const;
+  void ScheduleFrame(double now, double dt);
+  void Evolve(double frameSeconds);
+  void AdvanceAll(long long wanted, double budgetSeconds);
+  void HandleShortcuts();
+  void Layout();
+
+  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Session> main_;
+  bool running_ = false;
+  int goal_ = -1;  // generation RunGenerations waits for, -1 when none
+  Speed speed_ = Speed::kTimes10;
+  Speed speedBeforeGoal_ = Speed::kTimes10;
+};
+
+}  // namespace kgp::viewer
+
+#endif

@@ -1,0 +1,43 @@
+// The statistics columns the viewer plots (every column of stats.csv but the generation), as a
+// table — name, label, tooltip, accessor — and per-column series kept in step with a run's
+// history (rows are appended as generations finish; a shorter history starts again).
+#ifndef KGP_VIEWER_STATS_COLUMNS_H
+#define KGP_VIEWER_STATS_COLUMNS_H
+
+#include <vector>
+
+#include "core/gp/stats.h"
+
+namespace kgp::viewer {
+
+struct StatsColumn {
+  const char* name;     ///< the stats.csv column
+  const char* label;    ///< short legend text
+  const char* tooltip;  ///< the concept in a sentence
+  double (*get)(const gp::Stats&);
+};
+
+/// ORDER: the columns of gp::StatsCsvHeader() after "generation".
+const std::vector<StatsColumn>& StatsColumns();
+/// Index of the column called `name`, or -1.
+int StatsColumnIndex(const char* name);
+
+/// One series per column.
+class StatsSeries {
+ public:
+  void Sync(const std::vector<gp::Stats>& history);
+  /// Forgets every row (call when the run starts again).
+  void Clear() { columns_.clear(), rows_ = 0; }
+  const std::vector<double>& Column(int index) const { return columns_[static_cast<std::size_t>(index)]; }
+  std::size_t Rows() const { return rows_; }
+  /// True if the column has a non-zero value (method-specific columns are hidden otherwise).
+  bool Used(int index) const;
+
+ private:
+  std::vector<std::vector<double>> columns_;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace kgp::viewer
+
+#endif

@@ -1,0 +1,28 @@
+# The browser app: kgp-web.{js,wasm,data} (core + viewer + Emscripten's GLFW on WebGL2, assets
+# packaged under /assets) next to our own index.html and kgp.js, all in <build>/app/ — a
+# folder any static file server can serve; nothing is fetched from the network at run time.
+set(KGP_WEB_DIR "${CMAKE_BINARY_DIR}/app")
+set(KGP_IMGUI_BACKENDS "${IMGUI_DIR}/backends/imgui_impl_glfw.cpp" "${IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
+
+add_executable(kgp-web main.cpp "${CMAKE_SOURCE_DIR}/native/gui/shell.cpp" ${KGP_IMGUI_BACKENDS})
+target_link_libraries(kgp-web PRIVATE kgp_viewer)
+target_include_directories(kgp-web SYSTEM PRIVATE "${IMGUI_DIR}")
+target_compile_definitions(kgp-web PRIVATE IMGUI_IMPL_OPENGL_ES3)
+file(GLOB_RECURSE KGP_WEB_ASSETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assets/*")
+target_link_options(kgp-web PRIVATE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+                    -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
+                    "--preload-file=${CMAKE_SOURCE_DIR}/assets@/assets")
+set_target_properties(kgp-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${KGP_WEB_DIR}" SUFFIX ".js"
+                      LINK_DEPENDS "${KGP_WEB_ASSETS}")
+
+# The page and its glue, copied beside the build output.
+set(KGP_WEB_PAGE_FILES index.html kgp.js)
+set(KGP_WEB_PAGE_OUTPUTS "")
+foreach(f ${KGP_WEB_PAGE_FILES})
+  add_custom_command(OUTPUT "${KGP_WEB_DIR}/${f}"
+                     COMMAND ${CMAKE_COMMAND} -E copy "${CMAKE_CURRENT_SOURCE_DIR}/${f}" "${KGP_WEB_DIR}/${f}"
+                     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${f}")
+  list(APPEND KGP_WEB_PAGE_OUTPUTS "${KGP_WEB_DIR}/${f}")
+endforeach()
+add_custom_target(kgp-web-page ALL DEPENDS ${KGP_WEB_PAGE_OUTPUTS})
+add_dependencies(kgp-web kgp-web-page)
