@@ -15,6 +15,13 @@ else()
   set(KGP_CLI_COMMAND $<TARGET_FILE:kgp>)
 endif()
 add_test(NAME cli.kgp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
+add_test(NAME cli.batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
+if(NOT EMSCRIPTEN)
+  # Starts a single-node Slurm on localhost (as root), submits a small array, compares its
+  # outputs with a local kgp batch and stops every daemon it started.
+  add_test(NAME slurm.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:kgp>)
+  set_tests_properties(slurm.study PROPERTIES LABELS slow TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # The viewer's logic (no window): its own binary, since it links Dear ImGui.
 if(KGP_BUILD_VIEWER)

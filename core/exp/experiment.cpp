@@ -102,6 +102,9 @@ void ReadTask(const Json& j, const std::string& path, const std::string& folder,
     }
   }
   ReadCases(r, &task->cases);
+  std::string behaviour = TaskKindName(task->behaviour);
+  if (r.String("behaviour", &behaviour) && !ParseTaskKind(behaviour, &task->behaviour))
+    r.Error("behaviour", "expected " + std::string(TaskKindChoices()) + ", found \"" + behaviour + "\"");
 }
 
 void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, Diagnostics* errors,
@@ -260,6 +263,7 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
            {{"source", def.task.source},
             {"params", params},
             {"cases", cases},
+            {"behaviour", TaskKindName(def.task.behaviour)},
             {"motors", def.evolution.measuredMotors ? "measured" : "commanded"}}},
           {"method", method},
           {"evolution",

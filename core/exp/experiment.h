@@ -18,6 +18,7 @@
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/exp/behaviour.h"
 #include "core/gp/evolution.h"
 #include "core/sim/world_def.h"
 
@@ -33,6 +34,7 @@ struct TaskDef {
   std::string source;                      ///< the script text
   std::map<std::string, double> params;    ///< overrides of the script's params
   std::vector<gp::StandardCase> cases;     ///< standardised-fitness inputs (entropy)
+  TaskKind behaviour = TaskKind::kNone;    ///< which behaviour types apply (docs/behaviour.md)
 };
 
 struct ExperimentDef {

@@ -13,15 +13,20 @@ namespace kgp::cli {
 namespace {
 
 const char kHelp[] =
-    "usage: kgp bench [sim|fitness|gp|all] [--repeats N]\n\n"
+    "usage: kgp bench [sim|fitness|gp|study|all] [--repeats N] [--seeds N] [--generations N]\n\n"
     "  sim       robot-steps per second of the simulator (Braitenberg controllers, noise on,\n"
     "            100 ms steps, 1 m walled arena): (a) one robot, (b) one robot and six static\n"
     "            100 x 100 mm boxes, (c) ten robots\n"
     "  fitness   evaluations per second of the three paper fitness scripts\n"
     "  gp        tournaments per second of each method on obstacle avoidance, and program\n"
     "            node-evaluations per second\n"
-    "  all       both (default)\n\n"
-    "  --repeats N   runs per measurement (default 5); min and median are reported\n";
+    "  study     the paper's study (assets/studies/paper.json: 3 tasks x 5 methods) at a\n"
+    "            few seeds and generations, end to end with files, with 1 and with 2 jobs:\n"
+    "            runs per second, the scaling, and the projected time of 30 seeds\n"
+    "  all       all of them (default)\n\n"
+    "  --repeats N       runs per measurement (default 5); min and median are reported\n"
+    "  --seeds N         study: seeds per task and method (default 1)\n"
+    "  --generations N   study: generations per run (default 5)\n";
 
 sim::WorldDef Arena() {
   sim::WorldDef w;
@@ -91,22 +96,24 @@ int BenchSim(int repeats) {
 int RunBench(const Args& argv) {
   ArgReader args("bench", argv);
   std::string which = "all";
-  int repeats = 5;
+  int repeats = 5, seeds = 1, generations = 5;
   while (args.Next()) {
     if (args.Help(kHelp)) return kExitOk;
-    if (args.Value("--repeats", &repeats, 1, 1000)) {
+    if (args.Value("--repeats", &repeats, 1, 1000) || args.Value("--seeds", &seeds, 1, 1000) ||
+        args.Value("--generations", &generations, 1, 100000)) {
     } else if (args.Positional(&which)) {
     } else {
       return args.Unknown();
     }
   }
   if (args.Failed()) return kExitBadInput;
-  if (which != "sim" && which != "fitness" && which != "gp" && which != "all")
-    return args.Error("unknown benchmark '" + which + "' (expected sim, fitness, gp or all)");
+  if (which != "sim" && which != "fitness" && which != "gp" && which != "study" && which != "all")
+    return args.Error("unknown benchmark '" + which + "' (expected sim, fitness, gp, study or all)");
   int rc = kExitOk;
   if (which == "sim" || which == "all") rc = BenchSim(repeats);
   if (rc == kExitOk && (which == "fitness" || which == "all")) rc = BenchFitness(repeats);
   if (rc == kExitOk && (which == "gp" || which == "all")) rc = BenchGp(repeats);
+  if (rc == kExitOk && (which == "study" || which == "all")) rc = BenchStudy(seeds, generations);
   return rc;
 }
 

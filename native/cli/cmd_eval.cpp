@@ -1,7 +1,9 @@
 // kgp eval: run a controller (an evolved program or a built-in) in a world and report what it
-// did, with the task's mean fitness when a fitness script is given.
+// did, with the task's mean fitness when a fitness script is given and the paper's behaviour
+// type when a task kind is given.
 #include <cstdio>
 
+#include "core/exp/behaviour.h"
 #include "core/exp/controller_file.h"
 #include "core/expr/fitness.h"
 #include "core/gp/evolution.h"
@@ -15,10 +17,13 @@ namespace {
 
 const char kHelp[] =
     "usage: kgp eval --controller C.json|braitenberg|constant:L,R --world W.json [--steps N]\n"
-    "                [--seed S] [--task T.fit [--motors commanded|measured]] [--json]\n\n"
+    "                [--seed S] [--task T.fit [--motors commanded|measured]]\n"
+    "                [--classify obstacle|wall|light|none] [--json]\n\n"
     "Runs the controller on the world's first robot (other robots run the Braitenberg avoider)\n"
     "and prints the kgp sim metrics: distance, collisions, final pose, arena coverage; with\n"
-    "--task also the mean of the fitness script over the steps.\n\n"
+    "--task also the mean of the fitness script over the steps; with --classify the behaviour\n"
+    "metrics (motion, turning, clearance, light, how the commands respond to IR and light\n"
+    "patterns) and the paper's behaviour type 1, 2 or 3 for that task (docs/behaviour.md).\n\n"
     "  --controller C   a controller/1 file (e.g. a run's best.json) or a built-in\n"
     "  --world W.json   world/1 file\n"
     "  --steps N        control steps (default 2000)\n"
@@ -26,7 +31,10 @@ const char kHelp[] =
     "  --task T.fit     a fitness script to average over the steps\n"
     "  --motors M       what the script's m1, m2 are: the commands (default, as in the paper)\n"
     "                   or the wheel speeds the robot's actual motion implies (measured)\n"
-    "  --json           print the summary as one JSON object\n";
+    "  --classify K     the task whose behaviour types apply: obstacle (obstacle avoidance),\n"
+    "                   wall (wall following), light (light avoidance) or none (metrics only)\n"
+    "  --json           print the summary as one JSON object (with --classify: \"behaviour\":\n"
+    "                   {task, type, reason, metrics})\n";
 
 // Averages a fitness script over the first robot's steps.
 class FitnessMeter final : public sim::StepObserver {
@@ -77,11 +85,33 @@ bool CompileTask(const std::string& path, expr::Program* program) {
   return true;
 }
 
+// What to print after the run.
+struct EvalOutput {
+  bool json = false;
+  std::string taskPath;  ///< "" without --task
+  bool classify = false;
+  exp::TaskKind kind = exp::TaskKind::kNone;
+};
+
+void PrintReport(const EvalOutput& o, const exp::BehaviourReport& report, const FitnessMeter& meter) {
+  const exp::Behaviour behaviour = exp::ClassifyBehaviour(o.kind, report.metrics);
+  if (o.json) {
+    base::Json j = sim::SummaryToJson(report.summary);
+    if (!o.taskPath.empty()) j["mean_fitness"] = meter.Mean();
+    if (o.classify) j["behaviour"] = exp::BehaviourToJson(o.kind, behaviour, report.metrics);
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  std::fputs(sim::SummaryToText(report.summary).c_str(), stdout);
+  if (!o.taskPath.empty()) std::printf("mean fitness (%s): %.6g\n", o.taskPath.c_str(), meter.Mean());
+  if (o.classify) std::fputs(exp::BehaviourToText(o.kind, behaviour, report.metrics).c_str(), stdout);
+}
+
 }  // namespace
 
 int RunEval(const Args& argv) {
   ArgReader args("eval", argv);
-  std::string controllerSpec, worldPath, taskPath, motors = "commanded";
+  std::string controllerSpec, worldPath, taskPath, motors = "commanded", classify;
   long long steps = 2000;
   std::uint64_t seed = 1;
   bool json = false;
@@ -90,6 +120,7 @@ int RunEval(const Args& argv) {
     if (args.Flag("--json")) json = true;
     else if (args.Value("--controller", &controllerSpec) || args.Value("--world", &worldPath) ||
              args.Value("--task", &taskPath) || args.Value("--motors", &motors) ||
+             args.Value("--classify", &classify) ||
              args.Value("--steps", &steps, 1, 1000000000LL) ||
              args.Value("--seed", &seed)) {
     } else {
@@ -99,6 +130,9 @@ int RunEval(const Args& argv) {
   if (args.Failed()) return kExitBadInput;
   if (controllerSpec.empty() || worldPath.empty()) return args.Error("--controller and --world are required");
   if (motors != "commanded" && motors != "measured") return args.Error("--motors: expected commanded or measured");
+  exp::TaskKind kind = exp::TaskKind::kNone;
+  if (!classify.empty() && !exp::ParseTaskKind(classify, &kind))
+    return args.Error("--classify: expected " + std::string(exp::TaskKindChoices()) + ", found '" + classify + "'");
   sim::WorldDef def;
   if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
   if (def.robots.empty()) return args.Error("the world has no robot to drive");
@@ -110,15 +144,16 @@ int RunEval(const Args& argv) {
   sim::World world(def, seed);
   for (std::size_t i = 1; i < world.RobotCount(); ++i) controllers.push_back(sim::MakeBraitenberg());
   FitnessMeter meter(taskPath.empty() ? nullptr : &task, motors == "measured");
-  sim::SimSummary summary = sim::RunSimulation(world, controllers, steps, &meter);
-  if (json) {
-    base::Json j = sim::SummaryToJson(summary);
-    if (!taskPath.empty()) j["mean_fitness"] = meter.Mean();
-    std::printf("%s\n", j.dump().c_str());
+  exp::BehaviourReport report;
+  if (classify.empty()) {
+    report.summary = sim::RunSimulation(world, controllers, steps, &meter);
   } else {
-    std::fputs(sim::SummaryToText(summary).c_str(), stdout);
-    if (!taskPath.empty()) std::printf("mean fitness (%s): %.6g\n", taskPath.c_str(), meter.Mean());
+    // A second instance to probe: the driving controller never sees a probe.
+    std::unique_ptr<sim::Controller> probe = LoadController(controllerSpec, def.khepera.maxCommand);
+    if (!probe) return kExitBadInput;
+    report = exp::MeasureBehaviour(world, controllers, *probe, steps, &meter);
   }
+  PrintReport({json, taskPath, !classify.empty(), kind}, report, meter);
   return kExitOk;
 }
 

@@ -7,6 +7,7 @@
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
 #include "native/cli/progress.h"
+#include "native/cli/run_folder.h"
 
 namespace kgp::cli {
 namespace {
@@ -43,63 +44,6 @@ std::string Stem(const std::string& path) {
   return name.substr(0, name.rfind('.'));
 }
 
-std::string SnapshotName(int generation) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "gen-%06d.json", generation);
-  return buf;
-}
-
-bool WriteJson(const std::string& path, const base::Json& j) {
-  std::string error;
-  if (WriteFileAtomic(path, base::DumpJson(j), &error)) return true;
-  PrintError("run", error);
-  return false;
-}
-
-bool WriteOutputs(const exp::Run& run, const std::string& dir) {
-  std::string error;
-  if (!WriteFileAtomic(dir + "/stats.csv", run.StatsCsv(), &error)) {
-    PrintError("run", error);
-    return false;
-  }
-  return WriteJson(dir + "/stats.json", run.StatsJson()) && WriteJson(dir + "/best.json", run.BestController());
-}
-
-bool WriteSnapshot(const exp::Run& run, const std::string& dir) {
-  return WriteJson(dir + "/snapshots/" + SnapshotName(run.Generation()), run.Snapshot());
-}
-
-std::unique_ptr<exp::Run> LoadRun(const std::string& file, const std::vector<std::string>& settings) {
-  std::string text;
-  if (!ReadInput("run", file, &text)) return nullptr;
-  exp::ExperimentDef def;
-  base::Diagnostics ds;
-  if (!exp::LoadExperiment(text, file, ReadFileForCore, settings, &def, &ds)) {
-    PrintDiagnostics(file, ds, text);
-    return nullptr;
-  }
-  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
-  if (!run) PrintDiagnostics(file, ds, text);
-  return run;
-}
-
-bool ResumeFromLastSnapshot(exp::Run* run, const std::string& dir) {
-  std::vector<std::string> names = ListDirectory(dir + "/snapshots");
-  if (names.empty()) {
-    run->Start();  // interrupted before the first snapshot: start over
-    return true;
-  }
-  std::string path = dir + "/snapshots/" + names.back(), text;
-  base::Json snapshot;
-  base::Diagnostics ds;
-  if (!ReadInput("run", path, &text)) return false;
-  if (!base::ParseJson(text, &snapshot, &ds) || !run->Resume(snapshot, &ds)) {
-    PrintDiagnostics(path, ds, text);
-    return false;
-  }
-  return true;
-}
-
 std::string ProgressDetail(const gp::Stats& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "gen %d  best %.6g  avg %.6g  entropy %.2f  size %.1f", s.generation, s.bestFitness,
@@ -118,18 +62,14 @@ void ReportNonFinite(const exp::Run& run, bool* reported) {
 }
 
 int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
-  const int every = run->Experiment().snapshotEvery;
   Progress progress(run->Experiment().generations, quiet);
   bool reported = run->NonFinite().count > 0;
-  while (!run->Finished()) {
-    const gp::Stats& s = run->RunGeneration();
+  int rc = EvolveInFolder("run", run, dir, [&](const gp::Stats& s) {
     ReportNonFinite(*run, &reported);
     progress.Update(run->Generation(), ProgressDetail(s));
-    if (every > 0 && run->Generation() % every == 0 && (!WriteSnapshot(*run, dir) || !WriteOutputs(*run, dir)))
-      return kExitFailure;
-  }
+  });
+  if (rc != kExitOk) return rc;
   progress.Finish();
-  if (!WriteOutputs(*run, dir)) return kExitFailure;
   if (!quiet && !run->History().empty())
     std::printf("%s: %d generations, last best fitness %.6g -> %s/best.json\n", run->Experiment().name.c_str(),
                 run->Generation(), run->History().back().bestFitness, dir.c_str());
@@ -162,22 +102,18 @@ int RunRun(const Args& argv) {
   const bool resuming = !o.resume.empty();
   std::string dir = resuming ? o.resume : o.out;
   std::string file = resuming ? o.resume + "/experiment.json" : o.experiment;
-  std::unique_ptr<exp::Run> run = LoadRun(file, o.settings);
+  std::unique_ptr<exp::Run> run = LoadRun("run", file, o.settings);
   if (!run) return kExitBadInput;
   if (dir.empty()) dir = "runs/" + Stem(o.experiment) + "-seed" + std::to_string(run->Experiment().seed);
   if (resuming) {
-    if (!ResumeFromLastSnapshot(run.get(), dir)) return kExitBadInput;
+    if (!ResumeFromLastSnapshot("run", run.get(), dir)) return kExitBadInput;
   } else {
     if (PathExists(dir + "/experiment.json"))
       return args.Error("'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
-    std::string error;
-    if (!MakeDirectories(dir + "/snapshots", &error)) {
-      PrintError("run", error);
-      return kExitFailure;
-    }
+    if (!MakeRunFolder("run", dir)) return kExitFailure;
     run->Start();
   }
-  if (!WriteJson(dir + "/experiment.json", exp::ResolvedExperimentJson(run->Experiment()))) return kExitFailure;
+  if (!WriteExperimentFile("run", *run, dir)) return kExitFailure;
   return Evolve(run.get(), dir, o.quiet);
 }
 

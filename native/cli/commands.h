@@ -16,12 +16,15 @@ int RunImportWorld(const Args& args);  // kgp import-world
 int RunFitness(const Args& args);      // kgp fitness check|eval|disasm
 int RunRun(const Args& args);          // kgp run
 int RunEval(const Args& args);         // kgp eval
-int RunBench(const Args& args);        // kgp bench sim|fitness|gp|all
+int RunBatch(const Args& args);        // kgp batch
+int RunBench(const Args& args);        // kgp bench sim|fitness|gp|study|all
 
 // Benchmarks, called by RunBench; `repeats` runs each, reporting min and median.
 int BenchSim(int repeats);
 int BenchFitness(int repeats);
 int BenchGp(int repeats);
+/// The paper's study (assets/studies/paper.json) at `seeds` seeds and `generations` generations.
+int BenchStudy(int seeds, int generations);
 
 }  // namespace kgp::cli
 

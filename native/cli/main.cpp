@@ -21,8 +21,9 @@ const Command kCommands[] = {
     {"import-world", kgp::cli::RunImportWorld, "convert a Khepera Simulator 2.0 .world file to world/1 JSON"},
     {"run", kgp::cli::RunRun, "evolve a controller from an experiment file"},
     {"eval", kgp::cli::RunEval, "run a controller in a world and measure what it does"},
+    {"batch", kgp::cli::RunBatch, "run methods x tasks x seeds on all cores or as a Slurm array"},
     {"fitness", kgp::cli::RunFitness, "check, evaluate or disassemble a fitness script (.fit)"},
-    {"bench", kgp::cli::RunBench, "measure speed: simulator, fitness language, GP"},
+    {"bench", kgp::cli::RunBench, "measure speed: simulator, fitness language, GP, a whole study"},
 };
 
 void PrintUsage(std::FILE* out) {

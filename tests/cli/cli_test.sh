@@ -2,25 +2,7 @@
 # Command-line tests of kgp, run against the native binary and against the WebAssembly build
 # under node alike (the golden state hash must match in both).
 # usage: cli_test.sh SOURCE_DIR KGP_COMMAND...   e.g. cli_test.sh . build/native/kgp
-set -u
-src=$1
-shift
-kgp=("$@")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-
-passed=0
-failed=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [ "$2" = 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $1"; fi
-}
-run() {  # run ARGS... -> sets out, err, rc
-  "${kgp[@]}" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-  out=$(cat "$tmp/out")
-  err=$(cat "$tmp/err")
-}
+. "$(dirname "$0")/test_lib.sh" "$@"
 
 # --- help and usage errors
 run --help
@@ -130,5 +112,14 @@ check "a broken controller program exits 2" $([ $rc = 2 ] && grep -q "broken.jso
 scripts/gen-cli-doc "${kgp[*]}" "$tmp/cli.md" >/dev/null
 check "docs/cli.md is up to date (scripts/gen-cli-doc)" $(diff -q docs/cli.md "$tmp/cli.md" >/dev/null && echo 0 || echo 1)
 
-echo "$passed passed, $failed failed"
-[ "$failed" = 0 ]
+# --- kgp eval --classify (docs/behaviour.md)
+run eval --controller constant:10,10 --world assets/worlds/obstacle_test.json --classify obstacle
+check "eval --classify: driving blind is Type 1" $([ $rc = 0 ] && grep -q "behaviour (obstacle): Type 1, blind" <<<"$out" && echo 0 || echo 1)
+run eval --controller braitenberg --world assets/worlds/obstacle_test.json --classify obstacle --json
+check "eval --classify --json: the Braitenberg avoider is Type 3, with its metrics" $([ $rc = 0 ] && grep -q '"behaviour":{' <<<"$out" && grep -q '"type":3' <<<"$out" && grep -q '"ir_sensitivity"' <<<"$out" && echo 0 || echo 1)
+run eval --controller "$tmp/runA/best.json" --world assets/worlds/corridor_test.json --steps 500 --classify wall
+check "eval --classify classifies an evolved controller" $([ $rc = 0 ] && grep -Eq "behaviour \(wall\): Type [123]," <<<"$out" && grep -q "sensing: IR changes" <<<"$out" && echo 0 || echo 1)
+run eval --controller braitenberg --world assets/worlds/obstacle_test.json --classify walls
+check "eval --classify with an unknown task exits 2" $([ $rc = 2 ] && grep -q "expected obstacle, wall, light or none, found 'walls'" <<<"$err" && echo 0 || echo 1)
+
+finish

@@ -1,0 +1,348 @@
+#include "core/exp/batch.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "core/base/rng.h"
+#include "core/exp/experiment.h"
+#include "core/gp/registry.h"
+
+namespace kgp::exp {
+namespace {
+
+constexpr std::uint64_t kSeedMask = (std::uint64_t{1} << 53) - 1;
+constexpr int kMaxSeeds = 100000;
+
+bool IsMethod(const std::string& name) {
+  std::vector<std::string> names = gp::MethodNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// "tree, linear, adf, ma or arl".
+std::string MethodList() {
+  std::vector<std::string> names = gp::MethodNames();
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
+
+// Keys become folder names and Slurm-friendly command arguments: keep them plain.
+bool IsPlainName(const std::string& name) {
+  if (name.empty() || name[0] == '.' || name[0] == '-') return false;
+  for (char c : name) {
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+              c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string Stem(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+// A list of strings at `key`; false (with an error) on anything else.
+bool StringList(base::ObjectReader& r, std::string_view key, std::vector<std::string>* out) {
+  const base::Json* v = r.Get(key);
+  if (!v) return true;
+  if (!v->is_array()) {
+    r.Error(key, "expected an array of strings, found " + std::string(base::JsonTypeName(*v)));
+    return false;
+  }
+  out->clear();
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_string()) {
+      r.Errors()->push_back(base::PathError(base::JoinPath(r.PathOf(key), i),
+                                            "expected a string, found " + std::string(base::JsonTypeName((*v)[i]))));
+      return false;
+    }
+    out->push_back((*v)[i].get<std::string>());
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string SeedGroupOf(const std::string& key) {
+  for (const std::string& m : gp::MethodNames()) {
+    if (key.size() <= m.size() + 1) continue;
+    std::size_t at = key.size() - m.size() - 1;
+    if ((key[at] == '_' || key[at] == '-') && key.compare(at + 1, std::string::npos, m) == 0) return key.substr(0, at);
+  }
+  return key;
+}
+
+namespace {
+
+// The key of an experiment file run with `method` ("" = as written).
+std::string KeyOf(const std::string& file, const std::string& method) {
+  return method.empty() ? Stem(file) : Stem(file) + "-" + method;
+}
+
+// One (key, file, method) per cell of the plan, in canonical order.
+struct Cell {
+  std::string key, file, method, group, path;  // path: the plan key it comes from (for messages)
+};
+
+std::vector<Cell> Cells(const StudyPlan& plan) {
+  std::vector<Cell> cells;
+  if (!plan.tasks.empty()) {
+    std::string folder = JoinFilePath(ParentFolder(plan.file), plan.experimentFolder);
+    for (std::size_t t = 0; t < plan.tasks.size(); ++t)
+      for (const std::string& m : plan.methods)
+        cells.push_back({plan.tasks[t] + "_" + m, JoinFilePath(folder, plan.tasks[t] + "_" + m + ".json"), "",
+                         plan.tasks[t], base::JoinPath("/tasks", t)});
+    return cells;
+  }
+  for (std::size_t e = 0; e < plan.experiments.size(); ++e) {
+    std::string file = JoinFilePath(ParentFolder(plan.file), plan.experiments[e]);
+    std::string path = base::JoinPath("/experiments", e);
+    std::string group = SeedGroupOf(Stem(file));
+    if (plan.methods.empty()) cells.push_back({KeyOf(file, ""), file, "", group, path});
+    for (const std::string& m : plan.methods) cells.push_back({KeyOf(file, m), file, m, group, path});
+  }
+  return cells;
+}
+
+}  // namespace
+
+bool ParseStudyPlan(std::string_view text, const std::string& file, StudyPlan* out, base::Diagnostics* errors) {
+  base::Json doc;
+  if (!base::ParseJson(text, &doc, errors)) return false;
+  std::size_t first = errors->size();
+  StudyPlan plan;
+  plan.file = file;
+  {
+    base::ObjectReader r(doc, "", errors);
+    if (!r.Ok()) return false;
+    std::string kind;
+    if (r.Require("kgp") && r.String("kgp", &kind) && kind != kStudyKind)
+      r.Error("kgp", "expected \"" + std::string(kStudyKind) + "\", found \"" + kind + "\"");
+    r.String("name", &plan.name);
+    StringList(r, "experiments", &plan.experiments);
+    StringList(r, "tasks", &plan.tasks);
+    StringList(r, "methods", &plan.methods);
+    r.String("experiment_folder", &plan.experimentFolder);
+    r.Int("seeds", &plan.seeds, 1, kMaxSeeds);
+    r.UInt64("seed", &plan.seed);
+    StringList(r, "settings", &plan.settings);
+  }
+  if (base::HasErrorsSince(*errors, first)) return false;
+  if (!plan.tasks.empty() && !doc.contains("methods")) plan.methods = gp::MethodNames();  // all five by default
+  if (!ValidatePlan(plan, errors)) return false;
+  *out = std::move(plan);
+  return true;
+}
+
+bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors) {
+  std::size_t first = errors->size();
+  auto fail = [&](std::string path, std::string message) { errors->push_back(base::PathError(std::move(path), std::move(message))); };
+  if (plan.experiments.empty() == plan.tasks.empty())
+    fail("", "expected either \"experiments\" (files) or \"tasks\" (with \"methods\"), not both or neither");
+  if (!plan.tasks.empty() && plan.methods.empty()) fail("/methods", "\"tasks\" needs at least one method");
+  for (std::size_t i = 0; i < plan.methods.size(); ++i)
+    if (!IsMethod(plan.methods[i]))
+      fail(base::JoinPath("/methods", i), "unknown method '" + plan.methods[i] + "' (expected " + MethodList() + ")");
+  for (std::size_t i = 0; i < plan.tasks.size(); ++i)
+    if (!IsPlainName(plan.tasks[i]))
+      fail(base::JoinPath("/tasks", i), "task '" + plan.tasks[i] + "' must be letters, digits, '_', '-' or '.'");
+  if (plan.seeds < 1 || plan.seeds > kMaxSeeds) fail("/seeds", "expected an integer in [1, 100000]");
+  for (std::size_t i = 0; i < plan.settings.size(); ++i)
+    if (plan.settings[i].find('=') == std::string::npos)
+      fail(base::JoinPath("/settings", i), "expected key.path=value, found '" + plan.settings[i] + "'");
+  if (base::HasErrorsSince(*errors, first)) return false;
+  std::vector<Cell> cells = Cells(plan);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (!IsPlainName(cells[i].key)) {
+      fail(cells[i].path, "run key '" + cells[i].key + "' (from the file name) must be letters, digits, '_', '-' or '.'");
+      continue;
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (cells[j].key == cells[i].key) {
+        fail(cells[i].path, "run key '" + cells[i].key + "' is used twice (same file name or method listed twice)");
+        break;
+      }
+  }
+  return !base::HasErrorsSince(*errors, first);
+}
+
+std::uint64_t RunSeed(std::uint64_t baseSeed, std::string_view seedGroup, int seedIndex) {
+  std::string purpose = "batch/" + std::string(seedGroup) + "/seed-" + std::to_string(seedIndex);
+  return base::DeriveSeed(baseSeed, purpose) & kSeedMask;
+}
+
+std::vector<BatchRun> ExpandPlan(const StudyPlan& plan) {
+  std::vector<BatchRun> runs;
+  for (const Cell& cell : Cells(plan)) {
+    for (int k = 0; k < plan.seeds; ++k) {
+      BatchRun r;
+      r.index = static_cast<int>(runs.size());
+      r.key = cell.key;
+      r.folder = cell.key + "/seed-" + std::to_string(k);
+      r.experimentFile = cell.file;
+      r.method = cell.method;
+      r.seedGroup = cell.group;
+      r.seedIndex = k;
+      r.seed = RunSeed(plan.seed, cell.group, k);
+      r.settings = plan.settings;
+      if (!r.method.empty()) r.settings.push_back("method.name=" + r.method);
+      r.settings.push_back("seed=" + std::to_string(r.seed));
+      runs.push_back(std::move(r));
+    }
+  }
+  return runs;
+}
+
+namespace {
+
+bool ParseCount(std::string_view text, long long* out) {
+  if (text.empty() || text.size() > 9) return false;
+  long long v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + (c - '0');
+  }
+  *out = v;
+  return true;
+}
+
+}  // namespace
+
+bool ParseShard(std::string_view text, Shard* out, std::string* error) {
+  std::size_t slash = text.find('/');
+  long long i = 0, n = 0;
+  if (slash == std::string_view::npos || !ParseCount(text.substr(0, slash), &i) ||
+      !ParseCount(text.substr(slash + 1), &n) || n < 1 || i < 1 || i > n) {
+    *error = "expected I/N with 1 <= I <= N (e.g. 2/4), found '" + std::string(text) + "'";
+    return false;
+  }
+  *out = {static_cast<int>(i), static_cast<int>(n)};
+  return true;
+}
+
+bool ShardFromSlurm(std::string_view taskId, std::string_view taskMin, std::string_view taskCount, Shard* out,
+                    std::string* error) {
+  long long id = 0, min = 0, count = 0;
+  if (!ParseCount(taskId, &id) || !ParseCount(taskCount, &count) || count < 1) {
+    *error = "--shard slurm needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT (run it as a job array)";
+    return false;
+  }
+  if (!taskMin.empty() && !ParseCount(taskMin, &min)) {
+    *error = "SLURM_ARRAY_TASK_MIN is not a number: '" + std::string(taskMin) + "'";
+    return false;
+  }
+  if (id < min || id - min >= count) {
+    *error = "array task " + std::to_string(id) + " is outside " + std::to_string(min) + "-" +
+             std::to_string(min + count - 1) + " (submit a contiguous array, e.g. --array=0-" +
+             std::to_string(count - 1) + ")";
+    return false;
+  }
+  *out = {static_cast<int>(id - min + 1), static_cast<int>(count)};
+  return true;
+}
+
+std::vector<int> ShardIndices(int total, Shard shard) {
+  std::vector<int> out;
+  for (int i = shard.index - 1; i < total; i += shard.count) out.push_back(i);
+  return out;
+}
+
+std::string FormatIndexList(std::vector<int> indices) {
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  std::string out;
+  for (std::size_t i = 0; i < indices.size();) {
+    std::size_t j = i;
+    while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+    if (!out.empty()) out += ',';
+    out += std::to_string(indices[i]);
+    if (j > i) out += "-" + std::to_string(indices[j]);
+    i = j + 1;
+  }
+  return out;
+}
+
+bool ParseIndexList(std::string_view text, int limit, std::vector<int>* out, std::string* error) {
+  std::vector<int> result;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    std::size_t dash = item.find('-');
+    long long lo = 0, hi = 0;
+    bool ok = dash == std::string_view::npos ? ParseCount(item, &lo) && ParseCount(item, &hi)
+                                              : ParseCount(item.substr(0, dash), &lo) && ParseCount(item.substr(dash + 1), &hi);
+    if (!ok || lo > hi || hi >= limit) {
+      *error = "expected indices like 3,5-9 in [0, " + std::to_string(limit - 1) + "], found '" + std::string(item) + "'";
+      return false;
+    }
+    for (long long i = lo; i <= hi; ++i) result.push_back(static_cast<int>(i));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  *out = std::move(result);
+  return true;
+}
+
+base::Json BatchJson(const StudyPlan& plan, const std::vector<BatchRun>& runs, const std::vector<int>& generations) {
+  base::Json list = base::Json::array();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const BatchRun& r = runs[i];
+    list.push_back({{"index", r.index},
+                    {"key", r.key},
+                    {"folder", r.folder},
+                    {"experiment", r.experimentFile},
+                    {"method", r.method},
+                    {"seed_index", r.seedIndex},
+                    {"seed", r.seed},
+                    {"generations", i < generations.size() ? generations[i] : 0}});
+  }
+  return {{"kgp", kBatchKind}, {"name", plan.name}, {"seeds", plan.seeds}, {"settings", plan.settings}, {"runs", list}};
+}
+
+bool ParseBatchJson(const base::Json& doc, std::vector<BatchEntry>* out, base::Diagnostics* errors) {
+  std::size_t first = errors->size();
+  base::ObjectReader r(doc, "", errors, base::UnknownKeys::kWarning);
+  std::string kind;
+  if (!r.Ok()) return false;
+  if (!r.String("kgp", &kind) || kind != kBatchKind) {
+    r.Error("kgp", "expected \"" + std::string(kBatchKind) + "\" (is this a kgp batch folder?)");
+    return false;
+  }
+  const base::Json* runs = r.Get("runs");
+  if (!runs || !runs->is_array()) {
+    r.Error("runs", "expected an array of runs");
+    return false;
+  }
+  std::vector<BatchEntry> entries;
+  for (std::size_t i = 0; i < runs->size(); ++i) {
+    base::ObjectReader e((*runs)[i], base::JoinPath("/runs", i), errors, base::UnknownKeys::kWarning);
+    BatchEntry b;
+    b.index = static_cast<int>(i);
+    if (!e.Ok()) continue;
+    e.Require("folder");
+    e.String("folder", &b.folder);
+    e.Int("generations", &b.generations, 1, 100000000);
+    e.Finish();
+    entries.push_back(b);
+  }
+  r.Finish();
+  if (base::HasErrorsSince(*errors, first)) return false;
+  *out = std::move(entries);
+  return true;
+}
+
+bool BestIsFinal(std::string_view bestJsonText, int generations) {
+  base::Json doc;
+  base::Diagnostics ignored;
+  if (!base::ParseJson(bestJsonText, &doc, &ignored) || !doc.is_object()) return false;
+  auto g = doc.find("generation");
+  return g != doc.end() && g->is_number_integer() && g->get<long long>() == generations - 1;
+}
+
+}  // namespace kgp::exp

@@ -1,0 +1,89 @@
+#include "native/cli/run_folder.h"
+
+#include <cstdio>
+
+#include "native/cli/cli_common.h"
+
+namespace kgp::cli {
+
+std::string SnapshotName(int generation) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "gen-%06d.json", generation);
+  return buf;
+}
+
+bool WriteJsonFile(std::string_view command, const std::string& path, const base::Json& j) {
+  std::string error;
+  if (WriteFileAtomic(path, base::DumpJson(j), &error)) return true;
+  PrintError(command, error);
+  return false;
+}
+
+std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& file,
+                                  const std::vector<std::string>& settings) {
+  std::string text;
+  if (!ReadInput(command, file, &text)) return nullptr;
+  exp::ExperimentDef def;
+  base::Diagnostics ds;
+  if (!exp::LoadExperiment(text, file, ReadFileForCore, settings, &def, &ds)) {
+    PrintDiagnostics(file, ds, text);
+    return nullptr;
+  }
+  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
+  if (!run) PrintDiagnostics(file, ds, text);
+  return run;
+}
+
+bool MakeRunFolder(std::string_view command, const std::string& dir) {
+  std::string error;
+  if (MakeDirectories(dir + "/snapshots", &error)) return true;
+  PrintError(command, error);
+  return false;
+}
+
+bool WriteExperimentFile(std::string_view command, const exp::Run& run, const std::string& dir) {
+  return WriteJsonFile(command, dir + "/experiment.json", exp::ResolvedExperimentJson(run.Experiment()));
+}
+
+bool WriteRunOutputs(std::string_view command, const exp::Run& run, const std::string& dir) {
+  std::string error;
+  if (!WriteFileAtomic(dir + "/stats.csv", run.StatsCsv(), &error)) {
+    PrintError(command, error);
+    return false;
+  }
+  return WriteJsonFile(command, dir + "/stats.json", run.StatsJson()) &&
+         WriteJsonFile(command, dir + "/best.json", run.BestController());
+}
+
+bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::string& dir) {
+  std::vector<std::string> names = ListDirectory(dir + "/snapshots");
+  if (names.empty()) {
+    run->Start();  // interrupted before the first snapshot: start over
+    return true;
+  }
+  std::string path = dir + "/snapshots/" + names.back(), text;
+  base::Json snapshot;
+  base::Diagnostics ds;
+  if (!ReadInput(command, path, &text)) return false;
+  if (!base::ParseJson(text, &snapshot, &ds) || !run->Resume(snapshot, &ds)) {
+    PrintDiagnostics(path, ds, text);
+    return false;
+  }
+  return true;
+}
+
+int EvolveInFolder(std::string_view command, exp::Run* run, const std::string& dir,
+                   const std::function<void(const gp::Stats&)>& onGeneration) {
+  const int every = run->Experiment().snapshotEvery;
+  while (!run->Finished()) {
+    const gp::Stats& s = run->RunGeneration();
+    if (onGeneration) onGeneration(s);
+    if (every > 0 && run->Generation() % every == 0 &&
+        (!WriteJsonFile(command, dir + "/snapshots/" + SnapshotName(run->Generation()), run->Snapshot()) ||
+         !WriteRunOutputs(command, *run, dir)))
+      return kExitFailure;
+  }
+  return WriteRunOutputs(command, *run, dir) ? kExitOk : kExitFailure;
+}
+
+}  // namespace kgp::cli
