@@ -15,6 +15,7 @@ else()
   set(KGP_CLI_COMMAND $<TARGET_FILE:kgp>)
 endif()
 add_test(NAME cli.kgp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
+add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
 add_test(NAME cli.batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
 if(NOT EMSCRIPTEN)
   # Starts a single-node Slurm on localhost (as root), submits a small array, compares its

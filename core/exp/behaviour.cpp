@@ -304,14 +304,6 @@ Behaviour ClassifyBehaviour(TaskKind task, const BehaviourMetrics& m, const Beha
 
 // [SECTION] champions ----------------------------------------------------------------------------
 
-namespace {
-
-std::unique_ptr<sim::Controller> MakeOther(const std::string& others) {
-  return others == "still" ? sim::MakeConstant({0, 0}) : sim::MakeBraitenberg();
-}
-
-}  // namespace
-
 bool ClassifyChampion(const ExperimentDef& def, const std::string& programText, std::int64_t steps,
                       std::uint64_t seed, ChampionBehaviour* out, base::Diagnostics* errors) {
   ControllerDef program;
@@ -333,7 +325,7 @@ bool ClassifyChampion(const ExperimentDef& def, const std::string& programText, 
     std::unique_ptr<sim::Controller> probe = MakeProgramController(program, w->khepera.maxCommand, errors);
     if (!controllers[0] || !probe) return false;
     sim::World world(*w, seed);
-    while (controllers.size() < world.RobotCount()) controllers.push_back(MakeOther(def.others));
+    while (controllers.size() < world.RobotCount()) controllers.push_back(MakeOtherController(def.others));
     const BehaviourMetrics m = MeasureBehaviour(world, controllers, *probe, steps).metrics;
     result.worlds.push_back({w->name, m, ClassifyBehaviour(def.task.behaviour, m)});
     const int type = result.worlds.back().behaviour.type;

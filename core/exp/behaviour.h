@@ -131,6 +131,9 @@ struct ChampionBehaviour {
   std::vector<WorldBehaviour> worlds;
 };
 
+/// Control steps of a classification (the thresholds below assume it).
+inline constexpr std::int64_t kClassifySteps = 2000;
+
 /// Classifies a program of the experiment's method (with its parameters and motor divisor) on
 /// each of the experiment's test worlds (the training world if there are none) for `steps`
 /// steps (the thresholds assume 2000) with noise seed `seed`; other robots run the experiment's

@@ -82,4 +82,8 @@ std::unique_ptr<sim::Controller> MakeProgramController(const ControllerDef& def,
   return std::make_unique<ProgramController>(std::move(method), def.motorDivisor, maxCommand, def.method + " program");
 }
 
+std::unique_ptr<sim::Controller> MakeOtherController(const std::string& others) {
+  return others == "still" ? sim::MakeConstant({0, 0}) : sim::MakeBraitenberg();
+}
+
 }  // namespace kgp::exp

@@ -37,6 +37,10 @@ bool ParseController(std::string_view text, ControllerDef* out, base::Diagnostic
 std::unique_ptr<sim::Controller> MakeProgramController(const ControllerDef& def, double maxCommand,
                                                        base::Diagnostics* errors);
 
+/// The controller of the robots an experiment does not evolve (evolution.others): "still"
+/// stands, anything else is the Braitenberg avoider.
+std::unique_ptr<sim::Controller> MakeOtherController(const std::string& others);
+
 }  // namespace kgp::exp
 
 #endif

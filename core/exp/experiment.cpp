@@ -118,6 +118,7 @@ void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, D
   r.Int("motor_divisor", &e.motorDivisor, 1, 1 << 30);
   r.Int("generations", &def->generations, 1, 10000000);
   r.Int("snapshot_every", &def->snapshotEvery, 0, 10000000);
+  r.Int("classify_every", &def->classifyEvery, 0, 10000000);
   r.Choice("others", &def->others, {"braitenberg", "still"});
   r.Bool("elitism", &e.elitism);
   if (e.tournament > e.population) r.Error("tournament", "cannot exceed the population");
@@ -273,6 +274,7 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
             {"motor_divisor", e.motorDivisor},
             {"generations", def.generations},
             {"snapshot_every", def.snapshotEvery},
+            {"classify_every", def.classifyEvery},
             {"others", def.others},
             {"elitism", e.elitism},
             {"rescue", {{"enabled", e.rescue}, {"steps", e.rescueSteps}, {"distance", e.rescueDistanceMm}}}}},

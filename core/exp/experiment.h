@@ -47,6 +47,7 @@ struct ExperimentDef {
   gp::EvolutionParams evolution;
   int generations = 100;
   int snapshotEvery = 10;           ///< population snapshot every K generations (0: none)
+  int classifyEvery = 10;           ///< classify the champion's behaviour every K generations (0: never)
   std::string others = "braitenberg";  ///< controller of robots 1..
   std::uint64_t seed = 1;
 };

@@ -3,14 +3,6 @@
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
-namespace {
-
-std::unique_ptr<sim::Controller> MakeOther(const std::string& name) {
-  return name == "still" ? sim::MakeConstant({0, 0}) : sim::MakeBraitenberg();
-}
-
-}  // namespace
-
 std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* errors) {
   std::unique_ptr<Run> run(new Run());
   run->def_ = def;
@@ -28,7 +20,7 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
   run->world_ = std::make_unique<sim::World>(def.world, base::DeriveSeed(def.seed, "world"));
   std::vector<sim::Controller*> others;
   for (std::size_t i = 1; i < run->world_->RobotCount(); ++i) {
-    run->others_.push_back(MakeOther(def.others));
+    run->others_.push_back(MakeOtherController(def.others));
     others.push_back(run->others_.back().get());
   }
   run->evolution_ = std::make_unique<gp::Evolution>(def.evolution, run->method_.get(), run->world_.get(),
@@ -43,12 +35,24 @@ void Run::Start() {
 
 const gp::Stats& Run::RunGeneration() {
   history_.push_back(evolution_->RunGeneration());
+  RecordBehaviour(&history_.back());
   return history_.back();
+}
+
+void Run::RecordBehaviour(gp::Stats* stats) const {
+  if (def_.task.behaviour == TaskKind::kNone || def_.classifyEvery <= 0) return;
+  const int done = stats->generation + 1;
+  if (done % def_.classifyEvery != 0 && done < def_.generations) return;
+  ChampionBehaviour behaviour;
+  base::Diagnostics ignored;  // the champion's text comes from the method: always valid
+  if (ClassifyChampion(def_, stats->bestProgram, kClassifySteps, def_.seed, &behaviour, &ignored))
+    stats->behaviour = behaviour.type;
 }
 
 bool Run::RunSteps(int maxSteps, int* stepsTaken) {
   gp::Stats stats;
   if (!evolution_->RunSteps(maxSteps, &stats, stepsTaken)) return false;
+  RecordBehaviour(&stats);
   history_.push_back(std::move(stats));
   return true;
 }

@@ -74,6 +74,8 @@ class Run {
 
  private:
   Run() = default;
+  /// Classifies the generation's champion every classify_every generations and after the last.
+  void RecordBehaviour(gp::Stats* stats) const;
 
   ExperimentDef def_;
   std::unique_ptr<sim::World> world_;

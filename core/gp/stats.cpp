@@ -12,7 +12,7 @@ std::string Num(double v) { return expr::FormatNumber(v); }
 
 std::string StatsCsvHeader() {
   return "generation,best_fitness,avg_fitness,collisions,avg_size,avg_sc,avg_ec,entropy,adf_count,modules,"
-         "function_set,epochs,rescues,nonfinite\n";
+         "function_set,epochs,rescues,nonfinite,behaviour\n";
 }
 
 std::string StatsCsvRow(const Stats& s) {
@@ -22,7 +22,7 @@ std::string StatsCsvRow(const Stats& s) {
   for (double v : {s.avgSize, s.avgSc, s.avgEc, s.entropy, s.method.adfCount, s.method.modulesPerIndividual,
                    s.method.functionSetSize, s.method.epochs})
     row += "," + Num(v);
-  row += "," + std::to_string(s.rescues) + "," + std::to_string(s.nonFinite) + "\n";
+  row += "," + std::to_string(s.rescues) + "," + std::to_string(s.nonFinite) + "," + std::to_string(s.behaviour) + "\n";
   return row;
 }
 
@@ -41,6 +41,7 @@ base::Json StatsToJson(const Stats& s) {
           {"epochs", s.method.epochs},
           {"rescues", s.rescues},
           {"nonfinite", s.nonFinite},
+          {"behaviour", s.behaviour},
           {"best_program", s.bestProgram}};
 }
 
@@ -65,6 +66,7 @@ bool StatsFromJson(const base::Json& j, Stats* out) {
     r.Number("epochs", &s.method.epochs, 0);
     r.Number("rescues", &rescues, 0);
     r.Number("nonfinite", &nonFinite, 0);
+    r.Int("behaviour", &s.behaviour, 0, 3);
     r.String("best_program", &s.bestProgram);
     s.collisions = static_cast<std::int64_t>(collisions);
     s.rescues = static_cast<std::int64_t>(rescues);

@@ -26,11 +26,13 @@ struct Stats {
   MethodStats method;            ///< per-method columns (0 where they do not apply)
   std::int64_t rescues = 0;      ///< relocations of a stuck robot this generation
   std::int64_t nonFinite = 0;    ///< fitness values that were NaN or infinite this generation
+  int behaviour = 0;             ///< the champion's behaviour type 1..3 when classified after this
+                                 ///< generation (exp::Run, docs/behaviour.md), else 0
   std::string bestProgram;       ///< program text of the individual with bestFitness
 };
 
 /// The CSV header line (with newline): generation,best_fitness,avg_fitness,collisions,avg_size,
-/// avg_sc,avg_ec,entropy,adf_count,modules,function_set,epochs,rescues,nonfinite
+/// avg_sc,avg_ec,entropy,adf_count,modules,function_set,epochs,rescues,nonfinite,behaviour
 std::string StatsCsvHeader();
 /// One CSV line (with newline); numbers in shortest round-trip form.
 std::string StatsCsvRow(const Stats& s);

@@ -391,7 +391,7 @@ void DrawPlots(App& app, App::Impl& m) {
   PlotColumns(m.series, "Entropy", {"entropy"});
   PlotColumns(m.series, "Program size", {"avg_size", "avg_sc", "avg_ec"});
   PlotColumns(m.series, "Collisions", {"collisions"});
-  for (const char* name : {"adf_count", "modules", "function_set", "epochs", "rescues", "nonfinite"}) {
+  for (const char* name : {"adf_count", "modules", "function_set", "epochs", "rescues", "nonfinite", "behaviour"}) {
     const int c = StatsColumnIndex(name);
     if (m.series.Used(c)) PlotColumns(m.series, StatsColumns()[static_cast<std::size_t>(c)].label, {name});
   }

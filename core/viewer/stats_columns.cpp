@@ -32,6 +32,8 @@ const std::vector<StatsColumn>& StatsColumns() {
        [](const gp::Stats& s) { return static_cast<double>(s.rescues); }},
       {"nonfinite", "non-finite", "Fitness values that were NaN or infinite this generation.",
        [](const gp::Stats& s) { return static_cast<double>(s.nonFinite); }},
+      {"behaviour", "behaviour", "The champion's behaviour type on the test worlds (1 blind, 2 crude, 3 the task done well), every few generations.",
+       [](const gp::Stats& s) { return static_cast<double>(s.behaviour); }},
   };
   return kColumns;
 }

@@ -10,6 +10,9 @@ namespace kgp::cli {
 
 using Args = std::vector<std::string>;
 
+/// What `kgp --version` prints and reports record: project(KheperaGP VERSION ...) in CMakeLists.txt.
+inline constexpr const char* kKgpVersion = KGP_VERSION;
+
 int RunSim(const Args& args);          // kgp sim
 int RunSensors(const Args& args);      // kgp sensors
 int RunImportWorld(const Args& args);  // kgp import-world
@@ -17,6 +20,7 @@ int RunFitness(const Args& args);      // kgp fitness check|eval|disasm
 int RunRun(const Args& args);          // kgp run
 int RunEval(const Args& args);         // kgp eval
 int RunBatch(const Args& args);        // kgp batch
+int RunReport(const Args& args);       // kgp report
 int RunBench(const Args& args);        // kgp bench sim|fitness|gp|study|all
 
 // Benchmarks, called by RunBench; `repeats` runs each, reporting min and median.

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"run", kgp::cli::RunRun, "evolve a controller from an experiment file"},
     {"eval", kgp::cli::RunEval, "run a controller in a world and measure what it does"},
     {"batch", kgp::cli::RunBatch, "run methods x tasks x seeds on all cores or as a Slurm array"},
+    {"report", kgp::cli::RunReport, "turn batch or run folders into an HTML report and summaries"},
     {"fitness", kgp::cli::RunFitness, "check, evaluate or disassemble a fitness script (.fit)"},
     {"bench", kgp::cli::RunBench, "measure speed: simulator, fitness language, GP, a whole study"},
 };
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
     return kgp::cli::kExitOk;
   }
   if (name == "--version") {
-    std::printf("kgp 0.1.0\n");
+    std::printf("kgp %s\n", kgp::cli::kKgpVersion);
     return kgp::cli::kExitOk;
   }
   kgp::cli::Args args(argv + 2, argv + argc);

@@ -1,0 +1,178 @@
+// Study reports: what `kgp report` makes of batch and run folders — one self-contained HTML
+// page (inline CSS and SVG), summary.csv and summary.json — answering the paper's questions
+// (section 3.6–3.7: first Type 2 / Type 3 generations, entropy and complexity curves, Table 3.3)
+// with data. Definitions and rating rules: docs/report.md.
+//
+// Pure functions from loaded text to summary and page text; the shell reads the folders:
+//
+//   ReportRun run;
+//   ParseRunInfo(experimentJsonText, &run.info, &errors);
+//   ParseStatsCsv(statsCsvText, &run.stats, &errors);
+//   Report report = BuildReport({run, ...}, {source, ...});
+//   std::string html = ReportHtml(report, "0.1.0");
+//
+// Same inputs give the same bytes: no clock, no unordered containers, stable orders.
+#ifndef KGP_EXP_REPORT_H
+#define KGP_EXP_REPORT_H
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/diagnostic.h"
+#include "core/base/json.h"
+
+namespace kgp::exp {
+
+inline constexpr const char* kReportKind = "report/1";
+
+/// The stats.csv columns a report reads. ORDER: kMetricColumns in report.cpp.
+enum class Metric { kBestFitness, kAvgFitness, kEntropy, kAvgSize, kAvgSc, kAvgEc, kCount };
+inline constexpr int kMetricCount = static_cast<int>(Metric::kCount);
+
+/// One generation of a run: the metrics (NaN where the file says nan) and the champion's
+/// behaviour type (0 = not classified in this generation, else 1, 2 or 3).
+struct StatsRow {
+  int generation = 0;
+  std::array<double, kMetricCount> values{};
+  int behaviour = 0;
+};
+
+/// A parsed stats.csv.
+struct RunStats {
+  bool hasBehaviour = false;  ///< the file has a `behaviour` column
+  std::vector<StatsRow> rows; ///< generations 0, 1, … in order
+};
+
+/// Parses stats.csv: columns found by header name (unknown ones ignored; generation and the
+/// six metrics required, `behaviour` optional), one row per generation from 0 on. False with
+/// errors located by line and column (1-based) in `text`.
+bool ParseStatsCsv(std::string_view text, RunStats* out, base::Diagnostics* errors);
+
+/// What a report needs from a run's experiment.json.
+struct RunInfo {
+  std::string task;        ///< task.behaviour (obstacle|wall|light), or the experiment's name for "none"
+  std::string method;      ///< method.name
+  std::string experiment;  ///< the experiment's name
+  std::uint64_t seed = 0;
+  int generations = 0;     ///< evolution.generations: rows of a finished run
+};
+
+/// Reads an experiment/1 document (as a run folder holds it); false with errors by JSON path.
+bool ParseRunInfo(std::string_view experimentJson, RunInfo* out, base::Diagnostics* errors);
+
+/// One finished run handed to BuildReport.
+struct ReportRun {
+  std::string folder;  ///< as the page shows it, e.g. "study/obstacle_tree/seed-0"
+  RunInfo info;
+  RunStats stats;
+};
+
+/// A folder given to the report: a batch folder or a single run folder.
+struct ReportSource {
+  std::string path;                   ///< as given on the command line
+  bool batch = false;                 ///< true for a batch folder (batch.json)
+  std::string planName;               ///< batch.json `name`
+  int seeds = 0;                      ///< batch.json `seeds`
+  std::vector<std::string> settings;  ///< batch.json `settings`
+  int listedRuns = 0;                 ///< runs batch.json lists (1 for a run folder)
+  std::vector<std::string> missing;   ///< "folder: why" for listed runs that are absent or unfinished
+};
+
+/// Reads batch.json's name, seeds and settings into `out` (the run list is exp::ParseBatchJson's).
+bool ParseBatchSource(const base::Json& batchJson, ReportSource* out, base::Diagnostics* errors);
+
+/// Median and quartiles per generation over a group's seeds (linear interpolation between
+/// order statistics, non-finite values left out; NaN where no seed has a value).
+struct Band {
+  std::vector<double> q1, median, q3;  ///< index = generation
+};
+
+/// First generation with a champion of at least a type, over a group's seeds whose behaviour
+/// is known. min/mean/max are over the seeds that reached it (NaN when none did).
+struct FirstOccurrence {
+  int reached = 0;
+  int never = 0;
+  double min = 0, mean = 0, max = 0;
+};
+
+enum class Rating { kUnknown, kPoor, kAverage, kExcellent };
+/// "poor", "average", "excellent" or "unknown".
+const char* RatingName(Rating r);
+
+/// Table 3.3's three scores. ORDER: kScoreNames in report.cpp.
+enum class Score { kEntropyStability, kSizeStability, kBehaviour, kCount };
+inline constexpr int kScoreCount = static_cast<int>(Score::kCount);
+
+/// A score of one method on one task, against tree GP on that task.
+struct RatedScore {
+  double value = 0;  ///< NaN when it cannot be computed
+  double ratio = 0;  ///< value / tree GP's value; NaN without a baseline; +inf when tree GP's is 0
+  Rating rating = Rating::kUnknown;
+};
+
+/// Everything the page shows about one task × method.
+struct GroupSummary {
+  std::string task, method;
+  int runs = 0;
+  int generations = 0;                     ///< the longest run's
+  std::vector<std::uint64_t> seeds;        ///< in run order
+  int behaviourKnown = 0;                  ///< runs with a behaviour column and some classified row
+  FirstOccurrence type2, type3;
+  std::array<Band, kMetricCount> bands;
+  std::array<double, kMetricCount> finalMean{}, finalSd{};  ///< over the runs' last rows
+  std::array<RatedScore, kScoreCount> scores;
+};
+
+/// Table 3.3 over all tasks: the median over tasks of a method's ratios, rated by the same rule.
+struct OverallRow {
+  std::string method;
+  std::array<double, kScoreCount> ratio{};
+  std::array<Rating, kScoreCount> rating{};
+};
+
+/// The run list as the metadata section shows it.
+struct RunLine {
+  std::string folder, task, method;
+  std::uint64_t seed = 0;
+  int generations = 0;
+  bool behaviourKnown = false;
+};
+
+struct Report {
+  std::vector<std::string> tasks;    ///< obstacle, wall, light first, then others by name
+  std::vector<std::string> methods;  ///< tree, linear, adf, ma, arl first, then others by name
+  std::vector<GroupSummary> groups;  ///< tasks × methods present, in those orders
+  std::vector<OverallRow> overall;   ///< one per method
+  std::vector<ReportSource> sources;
+  std::vector<RunLine> runs;         ///< in group order, then seed
+  std::vector<std::string> notes;    ///< duplicates left out and the like
+  int missingRuns = 0;
+  int behaviourUnknownRuns = 0;
+};
+
+/// Rating thresholds: ratio ≤ kExcellentRatio → excellent, ≥ kPoorRatio → poor, else average.
+inline constexpr double kExcellentRatio = 0.8;
+inline constexpr double kPoorRatio = 1.25;
+/// The rating of a ratio to tree GP (lower scores are better for all three).
+Rating RateRatio(double ratio);
+
+/// Quantile p (0 … 1) of `values` by linear interpolation between order statistics; NaN if empty.
+double Quantile(std::vector<double> values, double p);
+
+/// Groups the runs and computes every summary. A run repeating the task, method and seed of an
+/// earlier one is left out (with a note).
+Report BuildReport(std::vector<ReportRun> runs, std::vector<ReportSource> sources);
+
+/// The page: one HTML file, inline CSS and SVG, no scripts. `version` may be empty (omitted).
+std::string ReportHtml(const Report& report, std::string_view version);
+/// summary.csv: a header and one row per task × method.
+std::string ReportSummaryCsv(const Report& report);
+/// summary.json (`report/1`): the groups with their bands, scores and ratings, and Table 3.3.
+base::Json ReportSummaryJson(const Report& report, std::string_view version);
+
+}  // namespace kgp::exp
+
+#endif

@@ -1,0 +1,191 @@
+// kgp report: batch folders (kgp batch) and run folders (kgp run) -> one self-contained HTML
+// page, summary.csv and summary.json (docs/report.md). Reads the files; core/exp/report does
+// the rest.
+#include <sys/stat.h>
+
+#include <cstdio>
+
+#include "core/base/json.h"
+#include "core/exp/batch.h"
+#include "core/exp/report.h"
+#include "native/cli/cli_common.h"
+#include "native/cli/commands.h"
+
+namespace kgp::cli {
+namespace {
+
+const char kHelp[] =
+    "usage: kgp report DIR... [-o FILE.html] [--quiet]\n\n"
+    "Summarises batch folders (kgp batch: batch.json and one run folder per run) or single run\n"
+    "folders (kgp run: stats.csv and experiment.json) by task and method, answering the paper's\n"
+    "questions (docs/report.md):\n"
+    "  FILE.html      one self-contained page (inline CSS and SVG, no scripts): the first\n"
+    "                 generation of Type 2 and Type 3 behaviour per method (min, mean, max; seeds\n"
+    "                 that never reached it counted), median and interquartile bands of entropy,\n"
+    "                 size, SC, EC and best fitness per generation, final-generation means, and\n"
+    "                 Table 3.3 recomputed: entropy stability, size stability and behavioural\n"
+    "                 performance rated poor/average/excellent against tree GP\n"
+    "  summary.csv    one row per task and method, beside FILE.html\n"
+    "  summary.json   the same with the per-generation bands (report/1), beside FILE.html\n"
+    "Runs listed in batch.json but absent or unfinished are left out and listed on the page.\n"
+    "Behaviour types come from stats.csv's behaviour column; without it they are unknown.\n"
+    "The same folders give the same bytes.\n\n"
+    "  -o FILE.html    the page (default DIR/report.html; required for several folders)\n"
+    "  --quiet         print nothing on success\n\n"
+    "exit codes: 0 written, 1 an output cannot be written, 2 bad arguments or input (a missing\n"
+    "folder, a folder that is neither a batch nor a run folder, a malformed stats.csv,\n"
+    "experiment.json or batch.json: the message names the file and line; nothing is written)\n";
+
+struct Options {
+  std::vector<std::string> dirs;
+  std::string out;
+  bool quiet = false;
+};
+
+bool IsDirectory(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string StripSlashes(std::string path) {
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  return path;
+}
+
+std::string FolderOf(const std::string& file) {
+  std::size_t slash = file.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : file.substr(0, slash);
+}
+
+// Reads and parses one run folder. false after printing located errors.
+bool LoadRun(const std::string& dir, exp::ReportRun* run) {
+  std::string expFile = dir + "/experiment.json", statsFile = dir + "/stats.csv", text;
+  base::Diagnostics ds;
+  if (!ReadInput("report", expFile, &text)) return false;
+  if (!exp::ParseRunInfo(text, &run->info, &ds)) {
+    PrintDiagnostics(expFile, ds, text);
+    return false;
+  }
+  if (!ReadInput("report", statsFile, &text)) return false;
+  if (!exp::ParseStatsCsv(text, &run->stats, &ds)) {
+    PrintDiagnostics(statsFile, ds, text);
+    return false;
+  }
+  run->folder = dir;
+  return true;
+}
+
+// A batch folder: every listed run that is finished; the others as missing.
+bool LoadBatch(const std::string& dir, std::vector<exp::ReportRun>* runs, exp::ReportSource* source) {
+  std::string file = dir + "/batch.json", text;
+  base::Json doc;
+  base::Diagnostics ds;
+  std::vector<exp::BatchEntry> entries;
+  if (!ReadInput("report", file, &text)) return false;
+  if (!base::ParseJson(text, &doc, &ds) || !exp::ParseBatchJson(doc, &entries, &ds) ||
+      !exp::ParseBatchSource(doc, source, &ds)) {
+    PrintDiagnostics(file, ds, text);
+    return false;
+  }
+  source->listedRuns = static_cast<int>(entries.size());
+  for (const exp::BatchEntry& e : entries) {
+    std::string runDir = dir + "/" + e.folder;
+    if (!PathExists(runDir + "/stats.csv") || !PathExists(runDir + "/experiment.json")) {
+      source->missing.push_back(e.folder + ": not run");
+      continue;
+    }
+    exp::ReportRun run;
+    if (!LoadRun(runDir, &run)) return false;
+    int need = e.generations > 0 ? e.generations : run.info.generations;
+    if (static_cast<int>(run.stats.rows.size()) < need) {
+      source->missing.push_back(e.folder + ": unfinished (" + std::to_string(run.stats.rows.size()) + " of " +
+                                std::to_string(need) + " generations)");
+      continue;
+    }
+    runs->push_back(std::move(run));
+  }
+  return true;
+}
+
+bool LoadFolder(const std::string& dir, std::vector<exp::ReportRun>* runs, std::vector<exp::ReportSource>* sources) {
+  if (!IsDirectory(dir)) {
+    PrintError("report", "'" + dir + "': no such folder");
+    return false;
+  }
+  exp::ReportSource source;
+  source.path = dir;
+  if (PathExists(dir + "/batch.json")) {
+    if (!LoadBatch(dir, runs, &source)) return false;
+  } else if (PathExists(dir + "/stats.csv") && PathExists(dir + "/experiment.json")) {
+    exp::ReportRun run;
+    if (!LoadRun(dir, &run)) return false;
+    source.listedRuns = 1;
+    if (static_cast<int>(run.stats.rows.size()) < run.info.generations)
+      source.missing.push_back("unfinished (" + std::to_string(run.stats.rows.size()) + " of " +
+                               std::to_string(run.info.generations) + " generations)");
+    else
+      runs->push_back(std::move(run));
+  } else {
+    PrintError("report", "'" + dir + "' is neither a batch folder (no batch.json) nor a run folder (no stats.csv and experiment.json)");
+    return false;
+  }
+  sources->push_back(std::move(source));
+  return true;
+}
+
+bool ParseArgs(const Args& argv, Options* o, int* rc) {
+  ArgReader args("report", argv);
+  std::string value;
+  *rc = kExitOk;
+  while (args.Next()) {
+    if (args.Help(kHelp)) return false;
+    if (args.Flag("--quiet")) o->quiet = true;
+    else if (args.Value("-o", &o->out)) {
+    } else if (args.Positional(&value)) {
+      o->dirs.push_back(StripSlashes(value));
+    } else {
+      *rc = args.Unknown();
+      return false;
+    }
+  }
+  if (args.Failed()) *rc = kExitBadInput;
+  else if (o->dirs.empty()) *rc = args.Error("expected one or more batch or run folders (see --help)");
+  else if (o->dirs.size() > 1 && o->out.empty()) *rc = args.Error("several folders need -o FILE.html");
+  else if (o->out.empty()) o->out = o->dirs.front() + "/report.html";
+  return *rc == kExitOk;
+}
+
+}  // namespace
+
+int RunReport(const Args& argv) {
+  Options o;
+  int rc = kExitOk;
+  if (!ParseArgs(argv, &o, &rc)) return rc;
+  std::vector<exp::ReportRun> runs;
+  std::vector<exp::ReportSource> sources;
+  for (const std::string& dir : o.dirs)
+    if (!LoadFolder(dir, &runs, &sources)) return kExitBadInput;
+  if (runs.empty()) {
+    PrintError("report", "no finished runs in the given folders");
+    return kExitBadInput;
+  }
+  exp::Report report = exp::BuildReport(std::move(runs), std::move(sources));
+  std::string folder = FolderOf(o.out), error;
+  const std::string csvFile = folder + "/summary.csv", jsonFile = folder + "/summary.json";
+  if (!MakeDirectories(folder, &error) ||
+      !WriteFileAtomic(o.out, exp::ReportHtml(report, kKgpVersion), &error) ||
+      !WriteFileAtomic(csvFile, exp::ReportSummaryCsv(report), &error) ||
+      !WriteFileAtomic(jsonFile, base::DumpJson(exp::ReportSummaryJson(report, kKgpVersion)), &error)) {
+    PrintError("report", error);
+    return kExitFailure;
+  }
+  if (!o.quiet) {
+    std::printf("%zu runs (%d missing), %zu groups -> %s, %s, %s\n", report.runs.size(), report.missingRuns,
+                report.groups.size(), o.out.c_str(), csvFile.c_str(), jsonFile.c_str());
+    if (report.behaviourUnknownRuns > 0)
+      std::printf("behaviour unknown for %d runs (no behaviour column in stats.csv)\n", report.behaviourUnknownRuns);
+  }
+  return kExitOk;
+}
+
+}  // namespace kgp::cli

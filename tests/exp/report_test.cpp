@@ -1,0 +1,282 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/base/diagnostic.h"
+#include "core/exp/report.h"
+
+using namespace kgp;
+using namespace kgp::exp;
+
+namespace {
+
+const char kHeader[] =
+    "generation,best_fitness,avg_fitness,collisions,avg_size,avg_sc,avg_ec,entropy,adf_count,modules,"
+    "function_set,epochs,rescues,nonfinite";
+
+// A stats.csv with the given entropy, avg_size and behaviour series (the behaviour column only
+// when `behaviour` is not empty); best_fitness = 10 * generation + `fitnessOffset`.
+std::string Csv(const std::vector<double>& entropy, const std::vector<double>& size, const std::vector<int>& behaviour,
+                double fitnessOffset = 0) {
+  std::string s = std::string(kHeader) + (behaviour.empty() ? "" : ",behaviour") + "\n";
+  for (std::size_t g = 0; g < entropy.size(); ++g) {
+    s += std::to_string(g) + "," + std::to_string(10.0 * g + fitnessOffset) + ",1,0," + std::to_string(size[g]) + "," +
+         std::to_string(size[g]) + "," + std::to_string(size[g]) + "," + std::to_string(entropy[g]) + ",0,0,0,0,0,0";
+    if (!behaviour.empty()) s += "," + std::to_string(behaviour[g]);
+    s += "\n";
+  }
+  return s;
+}
+
+ReportRun Run(const std::string& task, const std::string& method, std::uint64_t seed, const std::string& csv) {
+  ReportRun r;
+  r.folder = task + "_" + method + "/seed-" + std::to_string(seed);
+  r.info.task = task;
+  r.info.method = method;
+  r.info.experiment = task + " " + method;
+  r.info.seed = seed;
+  base::Diagnostics ds;
+  REQUIRE(ParseStatsCsv(csv, &r.stats, &ds));
+  r.info.generations = static_cast<int>(r.stats.rows.size());
+  return r;
+}
+
+const GroupSummary& Group(const Report& report, const std::string& task, const std::string& method) {
+  for (const GroupSummary& g : report.groups)
+    if (g.task == task && g.method == method) return g;
+  FAIL("no group " << task << " " << method);
+  return report.groups.front();
+}
+
+const std::vector<double> kSize(6, 10.0);
+const std::vector<double> kFlicker = {0, 1, 0, 1, 0, 1};  // changes ±1
+const std::vector<double> kFlicker2 = {0, 2, 0, 2, 0, 2};  // changes ±2
+
+// tree: first Type 2 at 2 and 0, first Type 3 at 4 and never; arl: Type 2 never and 0, Type 3
+// never and 0. Behaviour is classified every second generation.
+Report TwoByTwo() {
+  std::vector<ReportRun> runs = {
+      Run("obstacle", "arl", 2, Csv(kFlicker2, kSize, {3, 0, 3, 0, 3, 0})),
+      Run("obstacle", "tree", 1, Csv(kFlicker, kSize, {1, 0, 2, 0, 3, 0})),
+      Run("obstacle", "tree", 2, Csv(kFlicker, kSize, {2, 0, 2, 0, 2, 0})),
+      Run("obstacle", "arl", 1, Csv(kFlicker2, kSize, {1, 0, 1, 0, 1, 0})),
+  };
+  ReportSource source;
+  source.path = "study";
+  source.batch = true;
+  source.planName = "small";
+  source.seeds = 2;
+  source.listedRuns = 5;
+  source.missing = {"obstacle_arl/seed-3: not run"};
+  return BuildReport(runs, {source});
+}
+
+}  // namespace
+
+TEST_CASE("report: first Type 2 and Type 3 generations, with never-reached seeds counted", "[exp][report]") {
+  Report report = TwoByTwo();
+  REQUIRE(report.groups.size() == 2);
+  CHECK(report.groups[0].method == "tree");  // canonical method order, whatever the input order
+  CHECK(report.groups[1].method == "arl");
+  const GroupSummary& tree = Group(report, "obstacle", "tree");
+  CHECK(tree.runs == 2);
+  CHECK(tree.behaviourKnown == 2);
+  CHECK(tree.type2.reached == 2);
+  CHECK(tree.type2.never == 0);
+  CHECK(tree.type2.min == 0);
+  CHECK(tree.type2.mean == 1);
+  CHECK(tree.type2.max == 2);
+  CHECK(tree.type3.reached == 1);
+  CHECK(tree.type3.never == 1);
+  CHECK(tree.type3.min == 4);
+  CHECK(tree.type3.mean == 4);
+  CHECK(tree.type3.max == 4);
+  const GroupSummary& arl = Group(report, "obstacle", "arl");
+  CHECK(arl.type2.reached == 1);
+  CHECK(arl.type2.never == 1);
+  CHECK(arl.type2.min == 0);
+  CHECK(arl.type3.reached == 1);
+  CHECK(arl.type3.never == 1);
+  CHECK(arl.seeds == std::vector<std::uint64_t>{1, 2});
+  CHECK(report.missingRuns == 1);
+  CHECK(report.behaviourUnknownRuns == 0);
+}
+
+TEST_CASE("report: quartiles interpolate between order statistics", "[exp][report]") {
+  CHECK(Quantile({4, 1, 3, 2}, 0.25) == 1.75);
+  CHECK(Quantile({4, 1, 3, 2}, 0.5) == 2.5);
+  CHECK(Quantile({4, 1, 3, 2}, 0.75) == 3.25);
+  CHECK(Quantile({7}, 0.25) == 7);
+  CHECK(std::isnan(Quantile({}, 0.5)));
+  // Five seeds whose best fitness at generation g is 10 g + {5, 1, 4, 2, 3}.
+  std::vector<ReportRun> runs;
+  int offsets[] = {5, 1, 4, 2, 3};
+  for (int s = 0; s < 5; ++s) runs.push_back(Run("wall", "tree", s, Csv({1, 1, 1}, {5, 5, 5}, {}, offsets[s])));
+  Report report = BuildReport(runs, {});
+  const Band& b = report.groups[0].bands[static_cast<int>(Metric::kBestFitness)];
+  REQUIRE(b.median.size() == 3);
+  CHECK(b.q1[0] == 2);
+  CHECK(b.median[0] == 3);
+  CHECK(b.q3[0] == 4);
+  CHECK(b.median[2] == 23);
+  CHECK(report.groups[0].finalMean[static_cast<int>(Metric::kBestFitness)] == 23);
+}
+
+TEST_CASE("report: Table 3.3 scores and ratings against tree GP", "[exp][report]") {
+  Report report = TwoByTwo();
+  const GroupSummary& tree = Group(report, "obstacle", "tree");
+  const GroupSummary& arl = Group(report, "obstacle", "arl");
+  const int e = static_cast<int>(Score::kEntropyStability), z = static_cast<int>(Score::kSizeStability),
+            b = static_cast<int>(Score::kBehaviour);
+  // Changes +1 -1 +1 -1 +1: mean 0.2, population variance 0.96.
+  CHECK(tree.scores[e].value == Approx(std::sqrt(0.96)));
+  CHECK(tree.scores[e].rating == Rating::kAverage);
+  CHECK(arl.scores[e].ratio == 2);  // twice the jumps
+  CHECK(arl.scores[e].rating == Rating::kPoor);
+  // Constant sizes everywhere: 0 against 0 is a ratio of 1.
+  CHECK(arl.scores[z].value == 0);
+  CHECK(arl.scores[z].ratio == 1);
+  CHECK(arl.scores[z].rating == Rating::kAverage);
+  // First Type 3: tree 4 and never (= 6 generations) -> 5; arl never and 0 -> 3; 3 / 5 = 0.6.
+  CHECK(tree.scores[b].value == 5);
+  CHECK(arl.scores[b].value == 3);
+  CHECK(arl.scores[b].ratio == Approx(0.6));
+  CHECK(arl.scores[b].rating == Rating::kExcellent);
+  REQUIRE(report.overall.size() == 2);
+  CHECK(report.overall[1].method == "arl");
+  CHECK(report.overall[1].rating[e] == Rating::kPoor);
+  CHECK(report.overall[1].rating[b] == Rating::kExcellent);
+
+  CHECK(RateRatio(0.8) == Rating::kExcellent);
+  CHECK(RateRatio(0.81) == Rating::kAverage);
+  CHECK(RateRatio(1.24) == Rating::kAverage);
+  CHECK(RateRatio(1.25) == Rating::kPoor);
+  CHECK(RateRatio(std::nan("")) == Rating::kUnknown);
+}
+
+TEST_CASE("report: over several tasks a method is rated by the median of its ratios", "[exp][report]") {
+  std::vector<ReportRun> runs = {
+      Run("obstacle", "tree", 1, Csv(kFlicker, kSize, {})),
+      Run("obstacle", "linear", 1, Csv(kFlicker2, kSize, {})),                    // ratio 2
+      Run("light", "tree", 1, Csv(kFlicker2, kSize, {})),
+      Run("light", "linear", 1, Csv({0, 0.5, 0, 0.5, 0, 0.5}, kSize, {})),       // ratio 0.25
+      Run("wall", "linear", 1, Csv(kFlicker, kSize, {})),                         // no tree GP: unknown
+  };
+  Report report = BuildReport(runs, {});
+  CHECK(report.tasks == std::vector<std::string>{"obstacle", "wall", "light"});
+  const int e = static_cast<int>(Score::kEntropyStability);
+  CHECK(Group(report, "wall", "linear").scores[e].rating == Rating::kUnknown);
+  REQUIRE(report.overall.size() == 2);
+  CHECK(report.overall[1].ratio[e] == Approx(1.125));
+  CHECK(report.overall[1].rating[e] == Rating::kAverage);
+}
+
+TEST_CASE("report: stats.csv without a behaviour column leaves behaviour unknown", "[exp][report]") {
+  RunStats stats;
+  base::Diagnostics ds;
+  REQUIRE(ParseStatsCsv(Csv({1, 2}, {3, 4}, {}), &stats, &ds));
+  CHECK_FALSE(stats.hasBehaviour);
+  REQUIRE(stats.rows.size() == 2);
+  CHECK(stats.rows[1].values[static_cast<int>(Metric::kEntropy)] == 2);
+  CHECK(stats.rows[1].values[static_cast<int>(Metric::kAvgSize)] == 4);
+  Report report = BuildReport({Run("obstacle", "tree", 1, Csv({1, 2, 1}, {3, 4, 3}, {}))}, {});
+  CHECK(report.behaviourUnknownRuns == 1);
+  CHECK(report.groups[0].behaviourKnown == 0);
+  CHECK(report.groups[0].type3.reached == 0);
+  CHECK(report.groups[0].scores[static_cast<int>(Score::kBehaviour)].rating == Rating::kUnknown);
+  CHECK(ReportHtml(report, "").find("Behaviour unknown for 1 of 1 runs") != std::string::npos);
+  // A column of zeros only (never classified) is unknown too.
+  Report zeros = BuildReport({Run("obstacle", "tree", 1, Csv({1, 2, 1}, {3, 4, 3}, {0, 0, 0}))}, {});
+  CHECK(zeros.behaviourUnknownRuns == 1);
+}
+
+TEST_CASE("report: columns are found by name, in any order", "[exp][report]") {
+  RunStats stats;
+  base::Diagnostics ds;
+  REQUIRE(ParseStatsCsv("behaviour,entropy,avg_ec,avg_sc,avg_size,avg_fitness,best_fitness,generation,extra\n"
+                        "2,0.5,3,2,1,-4,7,0,x\r\n",
+                        &stats, &ds));
+  CHECK(stats.hasBehaviour);
+  CHECK(stats.rows[0].behaviour == 2);
+  CHECK(stats.rows[0].values[static_cast<int>(Metric::kBestFitness)] == 7);
+  CHECK(stats.rows[0].values[static_cast<int>(Metric::kAvgEc)] == 3);
+}
+
+TEST_CASE("report: malformed stats.csv is located by line and column", "[exp][report]") {
+  auto error = [](const std::string& text) {
+    RunStats stats;
+    base::Diagnostics ds;
+    REQUIRE_FALSE(ParseStatsCsv(text, &stats, &ds));
+    REQUIRE(ds.size() == 1);
+    return base::FormatDiagnostic("stats.csv", ds[0]);
+  };
+  std::string good = Csv({1, 2}, {3, 4}, {1, 2});
+  CHECK(error("") == "stats.csv:1:1: empty stats.csv: expected a header line");
+  CHECK(error("generation,best_fitness\n0,1\n").find("missing column(s) avg_fitness, entropy, avg_size") !=
+        std::string::npos);
+  std::string bad = good;
+  bad.replace(bad.find("\n1,") + 4, 2, "zz");  // line 3's best_fitness
+  CHECK(error(bad).rfind("stats.csv:3:", 0) == 0);
+  CHECK(error(bad).find("is not a number") != std::string::npos);
+  CHECK(error(std::string(kHeader) + ",behaviour\n0,1,1,0,1,1,1,1,0,0,0,0,0,0,7\n").find("stats.csv:2:") == 0);
+  CHECK(error(std::string(kHeader) + "\n1,1,1,0,1,1,1,1,0,0,0,0,0,0\n").find("expected generation 0") != std::string::npos);
+  CHECK(error(std::string(kHeader) + "\n0,1,1\n") == "stats.csv:2:1: expected 14 fields as in the header, found 3");
+  CHECK(error("generation,generation\n").find("appears twice") != std::string::npos);
+}
+
+TEST_CASE("report: experiment.json gives task, method, seed and generations", "[exp][report]") {
+  RunInfo info;
+  base::Diagnostics ds;
+  REQUIRE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "wall following, ADF", "seed": 42,
+      "method": {"name": "adf"}, "task": {"behaviour": "wall"}, "evolution": {"generations": 100}})",
+                       &info, &ds));
+  CHECK(info.task == "wall");
+  CHECK(info.method == "adf");
+  CHECK(info.seed == 42);
+  CHECK(info.generations == 100);
+  REQUIRE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "custom", "seed": 1,
+      "method": {"name": "tree"}, "task": {"behaviour": "none"}, "evolution": {"generations": 3}})",
+                       &info, &ds));
+  CHECK(info.task == "custom");
+  CHECK_FALSE(ParseRunInfo(R"({"kgp": "world/1"})", &info, &ds));
+  CHECK_FALSE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "x", "seed": 1, "method": {"name": "tree"},
+      "task": {"behaviour": "wall"}, "evolution": {}})",
+                           &info, &ds));
+  CHECK(ds.back().path == "/evolution/generations");
+}
+
+TEST_CASE("report: the page has every section and the same bytes on a second render", "[exp][report]") {
+  Report report = TwoByTwo();
+  std::string html = ReportHtml(report, "0.1.0");
+  for (const char* part : {"<!DOCTYPE html>", "Table 3.3, recomputed", "Obstacle avoidance", "First Type 2 and Type 3",
+                           "Entropy, size and complexity", "Final generation", "Runs and settings", "tree GP", "ARL HGP",
+                           "<svg", "entropy stability", "excellent", "obstacle_arl/seed-3: not run", "0.1.0",
+                           "plan <b>small</b>"})
+    CHECK(html.find(part) != std::string::npos);
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("nan") == std::string::npos);
+  CHECK(ReportHtml(TwoByTwo(), "0.1.0") == html);
+  CHECK(ReportHtml(report, "").find("KheperaGP</th>") == std::string::npos);  // no version: omitted
+
+  std::string csv = ReportSummaryCsv(report);
+  CHECK(csv.rfind("task,method,runs,generations,behaviour_known,type2_reached,", 0) == 0);
+  CHECK(csv.find("\nobstacle,tree,2,6,2,2,0,0,1,2,1,1,4,4,4,") != std::string::npos);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 3);
+  base::Json j = ReportSummaryJson(report, "0.1.0");
+  CHECK(j["kgp"] == "report/1");
+  CHECK(j["groups"][1]["first_type3"]["never"] == 1);
+  CHECK(j["table_3_3"][1]["behavioural_performance"]["rating"] == "excellent");
+  CHECK(j["table_3_3"][1]["behavioural_performance"]["paper"] == "excellent");
+  CHECK(j["groups"][0]["bands"]["entropy"]["median"].size() == 6);
+}
+
+TEST_CASE("report: a run repeating task, method and seed is left out with a note", "[exp][report]") {
+  std::string csv = Csv({1, 2, 1}, {3, 4, 3}, {1, 2, 3});
+  Report report = BuildReport({Run("obstacle", "tree", 1, csv), Run("obstacle", "tree", 1, csv)}, {});
+  CHECK(report.groups[0].runs == 1);
+  REQUIRE(report.notes.size() == 1);
+  CHECK(report.notes[0].find("left out") != std::string::npos);
+}
