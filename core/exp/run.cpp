@@ -41,8 +41,7 @@ const gp::Stats& Run::RunGeneration() {
 
 void Run::RecordBehaviour(gp::Stats* stats) const {
   if (def_.task.behaviour == TaskKind::kNone || def_.classifyEvery <= 0) return;
-  const int done = stats->generation + 1;
-  if (done % def_.classifyEvery != 0 && done < def_.generations) return;
+  if ((stats->generation + 1) % def_.classifyEvery != 0) return;
   ChampionBehaviour behaviour;
   base::Diagnostics ignored;  // the champion's text comes from the method: always valid
   if (ClassifyChampion(def_, stats->bestProgram, kClassifySteps, def_.seed, &behaviour, &ignored))

@@ -74,7 +74,8 @@ class Run {
 
  private:
   Run() = default;
-  /// Classifies the generation's champion every classify_every generations and after the last.
+  /// Classifies the generation's champion after every classify_every generations (so a run's
+  /// statistics do not depend on how many generations it was asked for).
   void RecordBehaviour(gp::Stats* stats) const;
 
   ExperimentDef def_;

@@ -53,11 +53,11 @@ TEST_CASE("golden hashes of short runs per method", "[exp][golden]") {
                                           "evolution.steps_per_eval=5"};
   std::vector<std::string> tree = small, linear = small;
   linear.push_back("method.name=linear");
-  CHECK(StatsHash(LoadAsset("obstacle_tree", tree)) == "ec2f3bbed6b70043");
-  CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "7af259dc89d02b86");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", tree)) == "fe3a4a51e1294e1c");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "4d50e64c4bd2862c");
 }
 
-TEST_CASE("runs classify the champion's behaviour every classify_every generations and after the last", "[exp]") {
+TEST_CASE("runs classify the champion's behaviour every classify_every generations", "[exp]") {
   const std::vector<std::string> small = {"evolution.population=20", "evolution.generations=7",
                                           "evolution.steps_per_eval=5", "evolution.classify_every=3"};
   std::unique_ptr<exp::Run> run = RunToEnd(LoadAsset("obstacle_tree", small));
@@ -65,7 +65,7 @@ TEST_CASE("runs classify the champion's behaviour every classify_every generatio
   REQUIRE(rows.size() == 7);
   for (const gp::Stats& s : rows) {
     INFO("generation " << s.generation);
-    bool classified = s.generation == 2 || s.generation == 5 || s.generation == 6;
+    bool classified = s.generation == 2 || s.generation == 5;
     if (classified) {
       CHECK(s.behaviour >= 1);
       CHECK(s.behaviour <= 3);
@@ -83,7 +83,7 @@ TEST_CASE("elitism changes the run and is reproducible", "[exp]") {
                                             "evolution.steps_per_eval=5", "evolution.elitism=true"};
   std::string once = StatsHash(LoadAsset("obstacle_tree", elitist));
   CHECK(once == StatsHash(LoadAsset("obstacle_tree", elitist)));
-  CHECK(once != "ec2f3bbed6b70043");  // the same run without elitism
+  CHECK(once != "fe3a4a51e1294e1c");  // the same run without elitism
 }
 
 TEST_CASE("a run resumed from a snapshot ends like an uninterrupted run", "[exp]") {
