@@ -48,6 +48,13 @@ inline std::string First(const base::Diagnostics& ds) {
 }
 
 /// `text` parsed as JSON; REQUIREs that it parses.
+/// What a parse that should fail reported: its one diagnostic, or "(parsed)" if it succeeded.
+inline std::string OnlyError(bool parsed, const base::Diagnostics& ds) {
+  if (parsed) return "(parsed)";
+  CHECK(ds.size() == 1);
+  return First(ds);
+}
+
 inline base::Json ParseJsonOrFail(const std::string& text) {
   base::Json j;
   base::Diagnostics ds;

@@ -28,9 +28,7 @@ ProgramOutputs Run(const std::string& text, const ProgramInputs& in) {
 std::string ParseError(const std::string& text, int maxInstructions = 4) {
   LinearProgram p;
   base::Diagnostics ds;
-  if (ParseLinearProgram(text, maxInstructions, &p, &ds)) return "(parsed)";
-  CHECK(ds.size() == 1);
-  return First(ds);
+  return OnlyError(ParseLinearProgram(text, maxInstructions, &p, &ds), ds);
 }
 
 }  // namespace

@@ -15,9 +15,7 @@ const TreeLimits kLimits{8, 256};
 std::string ParseError(const std::string& text, const TreeLimits& limits = kLimits) {
   TreeProgram p;
   base::Diagnostics ds;
-  if (ParseTreeProgram(text, limits, &p, &ds)) return "(parsed)";
-  CHECK(ds.size() == 1);
-  return First(ds);
+  return OnlyError(ParseTreeProgram(text, limits, &p, &ds), ds);
 }
 
 }  // namespace
