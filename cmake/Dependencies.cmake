@@ -24,10 +24,13 @@ endforeach()
 add_library(kgp_header_deps INTERFACE)
 target_include_directories(kgp_header_deps SYSTEM INTERFACE "${KGP_HEADER_DEPS_DIR}")
 
-# Box2D, built with the project's flags; its trigonometry routed to core/base/det_math.
+# Box2D, built with the project's flags; its trigonometry routed to core/base/det_math, and its
+# profiling timer replaced by one that never reads the clock (cmake/box2d_timer.cpp).
 set(BOX2D_DIR "${KGP_THIRD_PARTY_DIR}/box2d-2.4.1")
 file(GLOB BOX2D_SOURCES CONFIGURE_DEPENDS "${BOX2D_DIR}/src/*/*.cpp")
-add_library(box2d STATIC ${BOX2D_SOURCES} "${CMAKE_SOURCE_DIR}/cmake/box2d_det_trig.cpp")
+list(FILTER BOX2D_SOURCES EXCLUDE REGEX "/b2_timer\\.cpp$")
+add_library(box2d STATIC ${BOX2D_SOURCES} "${CMAKE_SOURCE_DIR}/cmake/box2d_det_trig.cpp"
+                         "${CMAKE_SOURCE_DIR}/cmake/box2d_timer.cpp")
 target_include_directories(box2d SYSTEM PUBLIC "${BOX2D_DIR}/include")
 target_include_directories(box2d PRIVATE "${BOX2D_DIR}/src" "${CMAKE_SOURCE_DIR}")
 target_link_libraries(box2d PUBLIC kgp_base)

@@ -6,8 +6,6 @@
 
 namespace kgp::sim {
 
-double Length(Vec2 v) { return std::sqrt(LengthSquared(v)); }
-
 Rot MakeRot(double radians) {
   Rot r;
   base::SinCos(radians, &r.s, &r.c);

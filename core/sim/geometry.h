@@ -3,6 +3,7 @@
 #ifndef KGP_SIM_GEOMETRY_H
 #define KGP_SIM_GEOMETRY_H
 
+#include <cmath>
 #include <limits>
 
 namespace kgp::sim {
@@ -23,7 +24,7 @@ inline Vec2 operator*(double s, Vec2 v) { return {s * v.x, s * v.y}; }
 inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double LengthSquared(Vec2 v) { return Dot(v, v); }
-double Length(Vec2 v);
+inline double Length(Vec2 v) { return std::sqrt(LengthSquared(v)); }
 
 /// A rotation stored as its cosine and sine.
 struct Rot {

@@ -26,9 +26,7 @@ World::Impl::Impl(const WorldDef& def)
       sensors(MakeSensorGeometry(def.khepera)),
       radius(def.khepera.diameter * 0.5) {
   double maxTravel = def.khepera.maxCommand * def.khepera.speedPerUnit * (1 + def.noise.motor) * def.stepMs * 0.001;
-  double sensing = 0;
-  for (int i = 0; i < kSensorCount; ++i) sensing = Max(sensing, Length(sensors.pos[i]));
-  gatherRadius = Max(radius + maxTravel + kSafetyMarginMm, sensing + sensors.maxRayLength) + 1;
+  gatherRadius = Max(radius + maxTravel + kSafetyMarginMm, sensors.mountRadius + sensors.maxRayLength) + 1;
 }
 
 World::World(const WorldDef& def, std::uint64_t seed) : def_(def), seed_(seed), impl_(std::make_unique<Impl>(def)) {

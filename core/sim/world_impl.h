@@ -79,6 +79,7 @@ struct SensorGeometry {
   double inset[kSensorCount];  ///< distance from the sensor to the body's tangent across its axis
   std::vector<SensorRay> rays[kSensorCount];
   double maxRayLength = 0;     ///< mm from a sensor
+  double mountRadius = 0;      ///< mm from the robot's centre to its farthest sensor
 };
 
 struct World::Impl {
@@ -97,6 +98,7 @@ struct World::Impl {
   // Scratch space reused every step (no allocation in the steady state).
   mutable std::vector<int> scratchSlots;
   mutable std::vector<Solid> scratchSolids;
+  mutable std::vector<int> scratchEmitters;
   std::vector<Pose> scratchPoses;     // robots' poses before the step
   std::vector<char> scratchTouched;   // per robot slot: touched something during the step
 };

@@ -80,12 +80,27 @@ bool Occluded(Vec2 p, Vec2 lamp, int emitter, const std::vector<Solid>& solids) 
   return false;
 }
 
-double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis,
-                  const std::vector<Solid>& solids) {
-  double value = kLightDark;
+// The light emitters that may reach some sensor of a robot centred at `center`, in object
+// order: a sensor lies within mountRadius of the centre, so an emitter farther than its range
+// plus that (and 1 mm for rounding) is dark to all of them, and LightValue's result is the same
+// as over every object.
+void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
+  out->clear();
   for (std::size_t k = 0; k < w.objects.size(); ++k) {
     const ObjectSlot& o = w.objects[k];
     if (!o.alive || !EmitsLight(o.def.type)) continue;
+    double reach = o.def.range + w.sensors.mountRadius + 1;
+    bool near = o.def.type == ObjectType::kLamp ? LengthSquared(o.def.pos - center) < reach * reach
+                                                : DistanceToSolid(center, o.solid) < reach;
+    if (near) out->push_back(static_cast<int>(k));
+  }
+}
+
+double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis, const std::vector<int>& emitters,
+                  const std::vector<Solid>& solids) {
+  double value = kLightDark;
+  for (int k : emitters) {
+    const ObjectSlot& o = w.objects[static_cast<std::size_t>(k)];
     Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(p, o.solid.rect);
     Vec2 d = source - p;
     double dist = Length(d);
@@ -93,7 +108,7 @@ double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis,
     double cosAngle = dist > 1e-9 ? Dot(axis, d) / dist : 1.0;
     double drop = LightDrop(dist, cosAngle, o.def.intensity, o.def.range);
     if (drop <= 0) continue;
-    if (def.lightOcclusion && Occluded(p, source, static_cast<int>(k), solids)) continue;
+    if (def.lightOcclusion && Occluded(p, source, k, solids)) continue;
     value -= drop;
   }
   return value < kLightBrightest ? kLightBrightest : value;
@@ -199,6 +214,7 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
   for (int i = 0; i < kSensorCount; ++i) {
     const SensorMount& m = SensorMountAt(i);
     g.pos[i] = m.pos;
+    g.mountRadius = Max(g.mountRadius, Length(m.pos));
     Rot facing = MakeRot(m.facingDeg * base::kDegToRad);
     g.axis[i] = Rotate(facing, {1, 0});
     g.inset[i] = radius - Dot(m.pos, g.axis[i]);
@@ -257,10 +273,11 @@ void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int s
   double walls = Min(Min(pose.pos.x, def.size.x - pose.pos.x),
                            Min(pose.pos.y, def.size.y - pose.pos.y));
   bool anythingNear = !solids.empty() || walls - w.radius < w.sensors.maxRayLength;
+  GatherEmitters(w, pose.pos, &w.scratchEmitters);
   for (int i = 0; i < kSensorCount; ++i) {
     Vec2 p = pose.pos + Rotate(rot, w.sensors.pos[i]);
     ir[i] = anythingNear ? IrValue(w, def, p, rot, i, solids) : 0;
-    light[i] = LightValue(w, def, p, Rotate(rot, w.sensors.axis[i]), solids);
+    light[i] = LightValue(w, def, p, Rotate(rot, w.sensors.axis[i]), w.scratchEmitters, solids);
   }
   (void)self;
 }
