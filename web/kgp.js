@@ -91,8 +91,8 @@
     const file = fileInput.files[0];
     fileInput.value = '';
     if (!file) return;
-    const result = api.loadExperiment(await file.text());
-    if (!result.ok) call('kgp_notify', null, ['string', 'number'], [file.name + ': ' + result.errors.join('; '), 1]);
+    const result = api.openFile(file.name, await file.text());
+    if (!result.ok) call('kgp_notify', null, ['string', 'number'], [result.errors.join('; '), 1]);
   });
 
   window.kgpShell = {
@@ -191,6 +191,9 @@
       const text = typeof experiment === 'string' ? experiment : JSON.stringify(experiment);
       return json('kgp_load_experiment', ['string'], [text]);
     },
+    // An experiment to run, or results to browse (a stats.csv, a report's summary.json): {ok, errors, warnings}.
+    openFile: (name, text) => json('kgp_open_file', ['string', 'string'], [name, text]),
+    results: () => json('kgp_results_state'),
     start: () => call('kgp_start'),
     pause: () => call('kgp_pause'),
     reset: () => call('kgp_reset'),

@@ -62,6 +62,14 @@ void Frame() {
   kgp::shell::EndFrame(gWindow, gApp->WantsRender());
 }
 
+// {ok, errors: ["file: place: message", ...], warnings: [...]}
+const char* LoadReply(bool ok, const std::string& file, const kgp::base::Diagnostics& ds) {
+  kgp::base::Json errors = kgp::base::Json::array(), warnings = kgp::base::Json::array();
+  for (const kgp::base::Diagnostic& d : ds)
+    (d.severity == kgp::base::Severity::kError ? errors : warnings).push_back(kgp::base::FormatDiagnostic(file, d));
+  return Reply(kgp::base::Json({{"ok", ok}, {"errors", errors}, {"warnings", warnings}}).dump());
+}
+
 }  // namespace
 
 extern "C" {
@@ -93,15 +101,20 @@ EMSCRIPTEN_KEEPALIVE const char* kgp_best_controller_json() { return Reply(gApp-
 EMSCRIPTEN_KEEPALIVE void kgp_notify(const char* message, int error) { gApp->Notify(message, error != 0); }
 EMSCRIPTEN_KEEPALIVE void kgp_set_clipboard(const char* text) { gClipboard = text; }
 
-// {ok, errors: ["path: message", ...], warnings: [...]}
 EMSCRIPTEN_KEEPALIVE const char* kgp_load_experiment(const char* json) {
   kgp::base::Diagnostics ds;
   bool ok = gApp->LoadExperimentText(json, kSharedFile, &ds);
-  kgp::base::Json errors = kgp::base::Json::array(), warnings = kgp::base::Json::array();
-  for (const kgp::base::Diagnostic& d : ds)
-    (d.severity == kgp::base::Severity::kError ? errors : warnings).push_back(kgp::base::FormatDiagnostic("experiment", d));
-  return Reply(kgp::base::Json({{"ok", ok}, {"errors", errors}, {"warnings", warnings}}).dump());
+  return LoadReply(ok, "experiment", ds);
 }
+
+// A file the user opened: an experiment, a stats.csv or a summary.json (App::OpenText).
+EMSCRIPTEN_KEEPALIVE const char* kgp_open_file(const char* name, const char* text) {
+  kgp::base::Diagnostics ds;
+  bool ok = gApp->OpenText(text, name, &ds);
+  return LoadReply(ok, name, ds);
+}
+
+EMSCRIPTEN_KEEPALIVE const char* kgp_results_state() { return Reply(gApp->ResultsStateJson()); }
 
 // Replaces the running evolution's fitness script: {ok, errors: ["line:col: message", ...]}.
 EMSCRIPTEN_KEEPALIVE const char* kgp_set_fitness(const char* source) {

@@ -6,7 +6,6 @@
 // [SECTION] text helpers: numbers, escaping
 // [SECTION] SVG charts
 // [SECTION] HTML page
-// [SECTION] summary.csv and summary.json
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +13,6 @@
 #include <cstdlib>
 #include <limits>
 #include <set>
-
-#include "core/expr/fitness.h"
 
 namespace kgp::exp {
 namespace {
@@ -127,9 +124,10 @@ bool ParseHeader(std::string_view line, Columns* c, base::Diagnostics* errors) {
   return false;
 }
 
-// Row `expected` (its generation number) at line `lineNo`.
+// Row `expected` (its generation number) at line `lineNo`; every field but the generation is
+// also appended to its column of `all` (NaN when it is not a number).
 bool ParseRow(std::string_view line, int lineNo, const Columns& c, int expected, StatsRow* row,
-              base::Diagnostics* errors) {
+              std::vector<std::vector<double>>* all, base::Diagnostics* errors) {
   std::vector<Field> f = SplitCsvLine(line);
   if (f.size() != c.count) {
     errors->push_back(base::TextError(
@@ -142,6 +140,11 @@ bool ParseRow(std::string_view line, int lineNo, const Columns& c, int expected,
                                                             " (rows are consecutive generations from 0), found '" +
                                                             std::string(g.text) + "'"));
     return false;
+  }
+  for (std::size_t i = 0, k = 0; i < f.size(); ++i) {
+    if (static_cast<int>(i) == c.generation) continue;
+    double v = kNaN;
+    (*all)[k++].push_back(ParseDouble(f[i].text, &v) ? v : kNaN);
   }
   for (int m = 0; m < kMetricCount; ++m) {
     const Field& v = f[static_cast<std::size_t>(c.metric[m])];
@@ -180,9 +183,14 @@ bool ParseStatsCsv(std::string_view text, RunStats* out, base::Diagnostics* erro
   if (!ParseHeader(lines[0], &columns, errors)) return false;
   RunStats stats;
   stats.hasBehaviour = columns.behaviour >= 0;
+  std::vector<Field> header = SplitCsvLine(lines[0]);
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (static_cast<int>(i) != columns.generation) stats.columnNames.emplace_back(header[i].text);
+  stats.columns.resize(stats.columnNames.size());
   for (std::size_t li = 1; li < lines.size(); ++li) {
     StatsRow row;
-    if (!ParseRow(lines[li], static_cast<int>(li) + 1, columns, static_cast<int>(stats.rows.size()), &row, errors))
+    if (!ParseRow(lines[li], static_cast<int>(li) + 1, columns, static_cast<int>(stats.rows.size()), &row,
+                  &stats.columns, errors))
       return false;
     stats.rows.push_back(row);
   }
@@ -256,6 +264,16 @@ bool ParseBatchSource(const base::Json& batchJson, ReportSource* out, base::Diag
 // ----------------------------------------------------------------------------------------------
 // [SECTION] statistics: quantiles, first occurrence, stability scores, ratings
 // ----------------------------------------------------------------------------------------------
+
+const char* MetricColumnName(Metric m) { return kMetricColumns[static_cast<int>(m)].column; }
+const char* MetricLabel(Metric m) { return kMetricColumns[static_cast<int>(m)].label; }
+const char* ScoreKey(Score s) { return kScoreKeys[static_cast<int>(s)]; }
+const char* ScoreLabel(Score s) { return kScoreLabels[static_cast<int>(s)]; }
+
+Rating PaperRating(const std::string& method, Score s) {
+  int rank = MethodRank(method);
+  return rank < 5 ? kPaperTable[rank][static_cast<int>(s)] : Rating::kUnknown;
+}
 
 const char* RatingName(Rating r) {
   switch (r) {
@@ -946,104 +964,6 @@ std::string ReportHtml(const Report& report, std::string_view version) {
   for (const std::string& t : report.tasks) s += TaskSection(report, t) + "\n";
   s += RunsSection(report, version) + "\n</main></body></html>\n";
   return s;
-}
-
-// ----------------------------------------------------------------------------------------------
-// [SECTION] summary.csv and summary.json
-// ----------------------------------------------------------------------------------------------
-
-namespace {
-
-std::string CsvNum(double v) { return std::isfinite(v) ? expr::FormatNumber(v) : std::isinf(v) ? "inf" : ""; }
-base::Json JsonNum(double v) { return std::isfinite(v) ? base::Json(v) : base::Json(nullptr); }
-
-base::Json OccurrenceJson(const FirstOccurrence& o) {
-  return {{"reached", o.reached}, {"never", o.never}, {"min", JsonNum(o.min)}, {"mean", JsonNum(o.mean)}, {"max", JsonNum(o.max)}};
-}
-
-base::Json NumArray(const std::vector<double>& v) {
-  base::Json a = base::Json::array();
-  for (double x : v) a.push_back(JsonNum(x));
-  return a;
-}
-
-}  // namespace
-
-std::string ReportSummaryCsv(const Report& report) {
-  std::string s = "task,method,runs,generations,behaviour_known";
-  for (const char* t : {"type2", "type3"})
-    for (const char* c : {"reached", "never", "min", "mean", "max"}) s += std::string(",") + t + "_" + c;
-  for (const MetricColumn& c : kMetricColumns) s += std::string(",final_") + c.column + "_mean";
-  for (const char* k : kScoreKeys) s += std::string(",") + k + "," + k + "_ratio," + k + "_rating";
-  s += "\n";
-  for (const GroupSummary& g : report.groups) {
-    s += g.task + "," + g.method + "," + std::to_string(g.runs) + "," + std::to_string(g.generations) + "," +
-         std::to_string(g.behaviourKnown);
-    for (const FirstOccurrence* o : {&g.type2, &g.type3})
-      s += "," + std::to_string(o->reached) + "," + std::to_string(o->never) + "," + CsvNum(o->min) + "," + CsvNum(o->mean) +
-           "," + CsvNum(o->max);
-    for (int m = 0; m < kMetricCount; ++m) s += "," + CsvNum(g.finalMean[m]);
-    for (const RatedScore& r : g.scores) s += "," + CsvNum(r.value) + "," + CsvNum(r.ratio) + "," + RatingName(r.rating);
-    s += "\n";
-  }
-  return s;
-}
-
-base::Json ReportSummaryJson(const Report& report, std::string_view version) {
-  base::Json groups = base::Json::array();
-  for (const GroupSummary& g : report.groups) {
-    base::Json finals = base::Json::object(), bands = base::Json::object(), scores = base::Json::object();
-    for (int m = 0; m < kMetricCount; ++m) {
-      finals[kMetricColumns[m].column] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
-      bands[kMetricColumns[m].column] = {
-          {"q1", NumArray(g.bands[m].q1)}, {"median", NumArray(g.bands[m].median)}, {"q3", NumArray(g.bands[m].q3)}};
-    }
-    for (int k = 0; k < kScoreCount; ++k)
-      scores[kScoreKeys[k]] = {{"value", JsonNum(g.scores[k].value)},
-                               {"ratio", JsonNum(g.scores[k].ratio)},
-                               {"rating", RatingName(g.scores[k].rating)}};
-    groups.push_back({{"task", g.task},
-                      {"method", g.method},
-                      {"runs", g.runs},
-                      {"generations", g.generations},
-                      {"seeds", g.seeds},
-                      {"behaviour_known", g.behaviourKnown},
-                      {"first_type2", OccurrenceJson(g.type2)},
-                      {"first_type3", OccurrenceJson(g.type3)},
-                      {"final", finals},
-                      {"scores", scores},
-                      {"bands", bands}});
-  }
-  base::Json table = base::Json::array();
-  for (const OverallRow& row : report.overall) {
-    base::Json r = {{"method", row.method}};
-    int rank = MethodRank(row.method);
-    for (int k = 0; k < kScoreCount; ++k)
-      r[kScoreKeys[k]] = {{"ratio", JsonNum(row.ratio[k])},
-                          {"rating", RatingName(row.rating[k])},
-                          {"paper", rank < 5 ? RatingName(kPaperTable[rank][k]) : "unknown"}};
-    table.push_back(r);
-  }
-  base::Json sources = base::Json::array();
-  for (const ReportSource& src : report.sources)
-    sources.push_back({{"path", src.path},
-                       {"batch", src.batch},
-                       {"name", src.planName},
-                       {"seeds", src.seeds},
-                       {"settings", src.settings},
-                       {"listed_runs", src.listedRuns},
-                       {"missing", src.missing}});
-  base::Json j = {{"kgp", kReportKind},
-                  {"runs", report.runs.size()},
-                  {"missing_runs", report.missingRuns},
-                  {"behaviour_unknown_runs", report.behaviourUnknownRuns},
-                  {"sources", sources},
-                  {"notes", report.notes},
-                  {"rating_thresholds", {{"excellent_at_most", kExcellentRatio}, {"poor_at_least", kPoorRatio}}},
-                  {"groups", groups},
-                  {"table_3_3", table}};
-  if (!version.empty()) j["version"] = std::string(version);
-  return j;
 }
 
 }  // namespace kgp::exp

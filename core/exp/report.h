@@ -3,7 +3,8 @@
 // (section 3.6–3.7: first Type 2 / Type 3 generations, entropy and complexity curves, Table 3.3)
 // with data. Definitions and rating rules: docs/report.md.
 //
-// Pure functions from loaded text to summary and page text; the shell reads the folders:
+// Pure functions from loaded text to summary and page text (summary.csv and summary.json in
+// report_summary.cpp); the shell reads the folders:
 //
 //   ReportRun run;
 //   ParseRunInfo(experimentJsonText, &run.info, &errors);
@@ -44,11 +45,15 @@ struct StatsRow {
 struct RunStats {
   bool hasBehaviour = false;  ///< the file has a `behaviour` column
   std::vector<StatsRow> rows; ///< generations 0, 1, … in order
+  /// Every column but `generation`, in file order, with its values by generation (NaN where a
+  /// field is not a number): what the viewer plots when it browses a run.
+  std::vector<std::string> columnNames;
+  std::vector<std::vector<double>> columns;
 };
 
-/// Parses stats.csv: columns found by header name (unknown ones ignored; generation and the
-/// six metrics required, `behaviour` optional), one row per generation from 0 on. False with
-/// errors located by line and column (1-based) in `text`.
+/// Parses stats.csv: columns found by header name (generation and the six metrics required,
+/// `behaviour` optional, others only collected into `columns`), one row per generation from 0
+/// on. False with errors located by line and column (1-based) in `text`.
 bool ParseStatsCsv(std::string_view text, RunStats* out, base::Diagnostics* errors);
 
 /// What a report needs from a run's experiment.json.
@@ -102,9 +107,18 @@ enum class Rating { kUnknown, kPoor, kAverage, kExcellent };
 /// "poor", "average", "excellent" or "unknown".
 const char* RatingName(Rating r);
 
-/// Table 3.3's three scores. ORDER: kScoreNames in report.cpp.
+/// Table 3.3's three scores. ORDER: kScoreKeys in report.cpp.
 enum class Score { kEntropyStability, kSizeStability, kBehaviour, kCount };
 inline constexpr int kScoreCount = static_cast<int>(Score::kCount);
+
+/// A metric's stats.csv column and summary key ("avg_sc") and its label ("average SC").
+const char* MetricColumnName(Metric m);
+const char* MetricLabel(Metric m);
+/// A score's summary key ("size_stability") and label ("size stability").
+const char* ScoreKey(Score s);
+const char* ScoreLabel(Score s);
+/// The paper's Table 3.3 rating of tree, linear, adf, ma or arl (kUnknown for other methods).
+Rating PaperRating(const std::string& method, Score s);
 
 /// A score of one method on one task, against tree GP on that task.
 struct RatedScore {
@@ -172,6 +186,10 @@ std::string ReportHtml(const Report& report, std::string_view version);
 std::string ReportSummaryCsv(const Report& report);
 /// summary.json (`report/1`): the groups with their bands, scores and ratings, and Table 3.3.
 base::Json ReportSummaryJson(const Report& report, std::string_view version);
+/// Reads a summary.json back (what the viewer browses): groups, Table 3.3, sources, notes and
+/// counts; `runs` lists each group's seeds without folders. `version` gets the writer's
+/// version ("" if none). False with errors by JSON path; `out` is then unchanged.
+bool ParseReportSummary(std::string_view json, Report* out, std::string* version, base::Diagnostics* errors);
 
 }  // namespace kgp::exp
 

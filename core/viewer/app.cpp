@@ -65,6 +65,27 @@ bool App::LoadPreset(const std::string& name) {
   return false;
 }
 
+bool App::OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
+  if (SniffResults(text) == ResultsKind::kNone) return LoadExperimentText(text, file, errors);
+  auto results = std::make_unique<Results>();
+  base::Diagnostics ds;
+  if (!results->Load(text, file, &ds)) {
+    errors->insert(errors->end(), ds.begin(), ds.end());
+    Notify(base::FormatDiagnostic(file, ds.front()), true);
+    return false;
+  }
+  impl_->results = std::move(results);
+  impl_->resultsOpen = impl_->resultsFocus = true;
+  Notify("Opened " + file + " in the Results window (the run goes on behind it)");
+  return true;
+}
+
+std::string App::ResultsStateJson() const {
+  return impl_->results ? impl_->results->StateJson() : Results().StateJson();
+}
+
+bool App::ResultsOpen() const { return impl_->results && impl_->resultsOpen; }
+
 void App::AfterLoad() {
   Impl& m = *impl_;
   m.series.Clear();
@@ -226,6 +247,7 @@ void App::Frame() {
   DrawProgram(*this, m);
   DrawInspector(*this, m);
   if (m.watch) DrawWatch(*this, m, dt);
+  if (m.results && m.resultsOpen) DrawResultsWindow(m);
   m.applyLayout = false;
 }
 
@@ -351,6 +373,7 @@ void App::Layout() {
   place("Plots", 3 * gap + left + mid, gap, right, h - programH - 3 * gap);
   place("Program", 3 * gap + left + mid, h - programH - gap, right, programH);
   place("Watch the best", 2 * gap + left + mid * 0.45f, gap + em * 3, mid * 0.5f, mid * 0.5f);
+  place("Results", 2 * gap + left, gap, mid + right + gap, h - 2 * gap);
 }
 
 }  // namespace kgp::viewer

@@ -33,7 +33,7 @@ struct Host {
   exp::FileReader readFile;  ///< resolves the worlds and scripts experiments name
   /// Offers `contents` as a file download / save (name is a suggestion, e.g. "stats.csv").
   std::function<void(const std::string& name, const std::string& contents)> saveFile;
-  /// Asks the user for an experiment file; the shell calls App::LoadExperimentText with it.
+  /// Asks the user for a file; the shell calls App::OpenText with it.
   std::function<void()> openFile;
   /// Makes a share link of the experiment JSON and shows it.
   std::function<void(const std::string& experimentJson)> shareLink;
@@ -66,6 +66,14 @@ class App {
   bool LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors);
   /// Loads the preset whose file name contains `name` (e.g. "obstacle_tree"); false if none.
   bool LoadPreset(const std::string& name);
+  /// Opens a file by its content: a stats.csv or a report's summary.json in the Results
+  /// window (the run goes on untouched), anything else as an experiment (LoadExperimentText).
+  /// False with located errors if it does not load.
+  bool OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors);
+  /// The Results window's contents as JSON (viewer::Results::StateJson; kind "none" if none).
+  std::string ResultsStateJson() const;
+  /// True while the Results window shows a file.
+  bool ResultsOpen() const;
 
   /// Draws every window and advances the run(s) for this frame.
   void Frame();

@@ -218,7 +218,8 @@ void ApplyDraft(App& app, App::Impl& m) {
 
 void DrawFileButtons(App& app, App::Impl& m) {
   if (m.host.openFile && ImGui::Button("Open...")) m.host.openFile();
-  Tooltip("Load an experiment/1 JSON file.");
+  Tooltip("Open an experiment (.json) to run it, or browse results: a run folder's stats.csv or the "
+          "summary.json of `kgp report`.");
   if (m.host.saveFile) {
     if (m.host.openFile) ImGui::SameLine();
     if (ImGui::Button("Save experiment")) m.host.saveFile("experiment.json", app.ExperimentJson());
@@ -387,16 +388,30 @@ void DrawPlots(App& app, App::Impl& m) {
   }
   m.series.Sync(app.Main().Run().History());
   if (m.series.Rows() == 0) ImGui::TextDisabled("Plots grow as generations finish.");
-  PlotColumns(m.series, "Fitness", {"best_fitness", "avg_fitness"});
-  PlotColumns(m.series, "Entropy", {"entropy"});
-  PlotColumns(m.series, "Program size", {"avg_size", "avg_sc", "avg_ec"});
-  PlotColumns(m.series, "Collisions", {"collisions"});
+  DrawStatsPlots(m.series);
+  ImGui::End();
+}
+
+void DrawStatsPlots(const StatsSeries& series) {
+  PlotColumns(series, "Fitness", {"best_fitness", "avg_fitness"});
+  PlotColumns(series, "Entropy", {"entropy"});
+  PlotColumns(series, "Program size", {"avg_size", "avg_sc", "avg_ec"});
+  PlotColumns(series, "Collisions", {"collisions"});
   for (const char* name : {"adf_count", "modules", "function_set", "epochs", "rescues", "nonfinite", "behaviour"}) {
     const int c = StatsColumnIndex(name);
-    if (m.series.Used(c)) PlotColumns(m.series, StatsColumns()[static_cast<std::size_t>(c)].label, {name});
+    if (series.Used(c)) PlotColumns(series, StatsColumns()[static_cast<std::size_t>(c)].label, {name});
   }
   if (ImGui::CollapsingHeader("What the columns mean"))
     for (const StatsColumn& c : StatsColumns()) ImGui::BulletText("%s: %s", c.label, c.tooltip);
+}
+
+// --- Results --------------------------------------------------------------------------------
+
+void DrawResultsWindow(App::Impl& m) {
+  if (m.resultsFocus) ImGui::SetNextWindowFocus();
+  m.resultsFocus = false;
+  ImGui::SetNextWindowBgAlpha(1.0f);  // it covers the run's windows: nothing should show through
+  if (BeginPanel(m, "Results", &m.resultsOpen)) m.results->Draw();
   ImGui::End();
 }
 

@@ -71,11 +71,13 @@ bool Extents(const PlotSeries* series, int n, std::size_t* count, double* lo, do
   for (int s = 0; s < n; ++s) {
     if (series[s].count > *count) *count = series[s].count;
     for (std::size_t i = 0; i < series[s].count; ++i) {
-      double v = series[s].values[i];
-      if (!std::isfinite(v)) continue;
-      if (!any || v < *lo) *lo = v;
-      if (!any || v > *hi) *hi = v;
-      any = true;
+      for (const double* values : {series[s].values, series[s].bandLow, series[s].bandHigh}) {
+        if (!values || !std::isfinite(values[i])) continue;
+        const double v = values[i];
+        if (!any || v < *lo) *lo = v;
+        if (!any || v > *hi) *hi = v;
+        any = true;
+      }
     }
   }
   return any;
@@ -111,6 +113,19 @@ void DrawAxes(ImDrawList* dl, const Frame& f) {
     dl->AddText(ImVec2(p.x - w * 0.5f, f.max.y + 2), text, label.c_str());
   }
   dl->AddRect(f.min, f.max, IM_COL32(255, 255, 255, 70));
+}
+
+// The band as one translucent trapezoid per pair of generations where both ends are known.
+void DrawBand(ImDrawList* dl, const Frame& f, const PlotSeries& s) {
+  if (!s.bandLow || !s.bandHigh) return;
+  const ImU32 fill = (s.color & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 48);
+  auto known = [&](std::size_t i) { return std::isfinite(s.bandLow[i]) && std::isfinite(s.bandHigh[i]); };
+  for (std::size_t i = 0; i + 1 < s.count; ++i) {
+    if (!known(i) || !known(i + 1)) continue;
+    const double x0 = static_cast<double>(i), x1 = x0 + 1;
+    dl->AddQuadFilled(f.At(x0, s.bandHigh[i]), f.At(x1, s.bandHigh[i + 1]), f.At(x1, s.bandLow[i + 1]),
+                      f.At(x0, s.bandLow[i]), fill);
+  }
 }
 
 void DrawLines(ImDrawList* dl, const Frame& f, const PlotSeries& s) {
@@ -150,8 +165,12 @@ void HoverReadout(ImDrawList* dl, const Frame& f, const PlotSeries* series, int 
   ImGui::Text("generation %ld", g);
   for (int s = 0; s < n; ++s) {
     if (static_cast<std::size_t>(g) >= series[s].count) continue;
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(series[s].color), "%s: %.6g", series[s].label,
-                       series[s].values[g]);
+    const ImVec4 colour = ImGui::ColorConvertU32ToFloat4(series[s].color);
+    if (series[s].bandLow && series[s].bandHigh)
+      ImGui::TextColored(colour, "%s: %.6g (%.6g to %.6g)", series[s].label, series[s].values[g], series[s].bandLow[g],
+                         series[s].bandHigh[g]);
+    else
+      ImGui::TextColored(colour, "%s: %.6g", series[s].label, series[s].values[g]);
   }
   ImGui::EndTooltip();
 }
@@ -185,6 +204,7 @@ bool Plot(const char* id, const char* title, const PlotSeries* series, int serie
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
   DrawAxes(dl, f);
   dl->PushClipRect(f.min, f.max, true);
+  for (int s = 0; s < seriesCount; ++s) DrawBand(dl, f, series[s]);
   for (int s = 0; s < seriesCount; ++s) DrawLines(dl, f, series[s]);
   dl->PopClipRect();
   DrawLegend(dl, f, series, seriesCount);

@@ -32,12 +32,15 @@ std::string FormatTick(double value, double step);
 /// when all values are equal.
 void PadRange(double* lo, double* hi);
 
-/// One plotted line: `count` values at x = 0, 1, ... (the same x for every series of a plot).
+/// One plotted line: `count` values at x = 0, 1, ... (the same x for every series of a plot),
+/// optionally with a shaded band from bandLow to bandHigh (`count` values each, e.g. quartiles).
 struct PlotSeries {
   const char* label;
   const double* values;
   std::size_t count;
   ImU32 color;
+  const double* bandLow = nullptr;
+  const double* bandHigh = nullptr;
 };
 
 /// Draws the plot as one item of `size` (-1 width: the available width); returns true while

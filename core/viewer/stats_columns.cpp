@@ -55,6 +55,17 @@ void StatsSeries::Sync(const std::vector<gp::Stats>& history) {
     for (std::size_t i = 0; i < c.size(); ++i) columns_[i].push_back(c[i].get(history[rows_]));
 }
 
+void StatsSeries::Assign(const std::vector<std::string>& names, const std::vector<std::vector<double>>& values,
+                         std::size_t rows) {
+  const std::vector<StatsColumn>& c = StatsColumns();
+  columns_.assign(c.size(), std::vector<double>(rows, 0.0));
+  rows_ = rows;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    const int index = StatsColumnIndex(names[i].c_str());
+    if (index >= 0 && values[i].size() == rows) columns_[static_cast<std::size_t>(index)] = values[i];
+  }
+}
+
 bool StatsSeries::Used(int index) const {
   for (double v : Column(index))
     if (v != 0) return true;

@@ -1,9 +1,11 @@
 // The statistics columns the viewer plots (every column of stats.csv but the generation), as a
 // table — name, label, tooltip, accessor — and per-column series kept in step with a run's
-// history (rows are appended as generations finish; a shorter history starts again).
+// history (rows are appended as generations finish; a shorter history starts again) or read
+// from a stats.csv.
 #ifndef KGP_VIEWER_STATS_COLUMNS_H
 #define KGP_VIEWER_STATS_COLUMNS_H
 
+#include <string>
 #include <vector>
 
 #include "core/gp/stats.h"
@@ -26,6 +28,9 @@ int StatsColumnIndex(const char* name);
 class StatsSeries {
  public:
   void Sync(const std::vector<gp::Stats>& history);
+  /// Fills the series from columns read from a stats.csv (names[i] heads values[i]; every
+  /// values[i] has `rows` entries). Columns the file lacks are zeros, so they count as unused.
+  void Assign(const std::vector<std::string>& names, const std::vector<std::vector<double>>& values, std::size_t rows);
   /// Forgets every row (call when the run starts again).
   void Clear() { columns_.clear(), rows_ = 0; }
   const std::vector<double>& Column(int index) const { return columns_[static_cast<std::size_t>(index)]; }

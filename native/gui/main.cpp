@@ -20,13 +20,16 @@
 namespace {
 
 const char kHelp[] =
-    "usage: kgp-gui [EXP.json] [--assets DIR] [--generations N] [--screenshot FILE.png]\n\n"
+    "usage: kgp-gui [FILE|FOLDER] [--assets DIR] [--generations N] [--screenshot FILE.png]\n\n"
     "The KheperaGP viewer on the desktop: the same windows as the browser app. Space plays or\n"
-    "pauses, '.' steps, 'r' resets; drop an experiment file onto the window to open it.\n\n"
-    "  EXP.json            experiment to open (default: the obstacle avoidance preset)\n"
+    "pauses, '.' steps, 'r' resets; drop a file onto the window to open it.\n\n"
+    "  FILE                an experiment to run (default: the obstacle avoidance preset), or\n"
+    "                      results to browse: a run's stats.csv or a report's summary.json\n"
+    "  FOLDER              a report folder (its summary.json) or a run folder (its stats.csv)\n"
     "  --assets DIR        the assets folder (presets); found next to the program by default\n"
     "  --generations N     evolve N generations at full speed after opening, then pause\n"
-    "  --screenshot FILE   with --generations: save the window as a PNG once they are done, and quit\n";
+    "  --screenshot FILE   save the window as a PNG (after --generations, if given) and quit;\n"
+    "                      prints the run's state as JSON (the Results window's, if one is open)\n";
 
 struct Options {
   std::string experiment, assets, screenshot;
@@ -94,11 +97,28 @@ std::string AskPath(const std::string& zenityArgs) {
 
 kgp::viewer::App* gApp = nullptr;
 
-void OpenPath(const std::string& path) {
-  std::string text, error;
+// A folder stands for the results in it: a report's summary.json, else a run's stats.csv.
+std::string ResolvePath(const std::string& path) {
+  if (access((path + "/.").c_str(), F_OK) != 0) return path;
+  for (const char* name : {"/summary.json", "/stats.csv"})
+    if (access((path + name).c_str(), R_OK) == 0) return path + name;
+  return path;
+}
+
+// Opens `path` in the app; false with the reason in `error`.
+bool OpenPath(const std::string& path, std::string* error) {
+  const std::string file = ResolvePath(path);
+  std::string text;
   kgp::base::Diagnostics ds;
-  if (!kgp::shell::ReadTextFile(path, &text, &error)) return gApp->Notify(error, true);
-  gApp->LoadExperimentText(text, path, &ds);
+  if (!kgp::shell::ReadTextFile(file, &text, error)) return false;
+  if (gApp->OpenText(text, file, &ds)) return true;
+  *error = kgp::base::FormatDiagnostics(file, ds, text);
+  return false;
+}
+
+void OpenPath(const std::string& path) {
+  std::string error;
+  if (!OpenPath(path, &error)) gApp->Notify(error, true);
 }
 
 kgp::viewer::Host MakeHost(const std::string& assets) {
@@ -113,7 +133,7 @@ kgp::viewer::Host MakeHost(const std::string& assets) {
     else gApp->Notify(error, true);
   };
   host.openFile = [] {
-    std::string path = AskPath("--file-selection --file-filter='*.json'");
+    std::string path = AskPath("--file-selection --file-filter='*.json *.csv'");
     if (path.empty()) gApp->Notify("Open a file by passing it on the command line or dropping it onto the window");
     else OpenPath(path);
   };
@@ -155,27 +175,23 @@ int main(int argc, char** argv) {
   glfwSetDropCallback(window, [](GLFWwindow*, int count, const char** paths) {
     if (count > 0) OpenPath(paths[0]);
   });
-  if (!o.experiment.empty()) {
-    std::string text, error;
-    kgp::base::Diagnostics ds;
-    if (!kgp::shell::ReadTextFile(o.experiment, &text, &error) || !app.LoadExperimentText(text, o.experiment, &ds)) {
-      std::fprintf(stderr, "kgp-gui: %s\n", error.empty() ? kgp::base::FormatDiagnostics(o.experiment, ds).c_str() : error.c_str());
-      return 2;
-    }
+  std::string error;
+  if (!o.experiment.empty() && !OpenPath(o.experiment, &error)) {
+    std::fprintf(stderr, "kgp-gui: %s\n", error.c_str());
+    return 2;
   }
   if (o.generations > 0) app.RunGenerations(o.generations);
-  bool started = false;
-  int rc = 0;
+  constexpr int kSettleFrames = 3;  // windows, tables and tab bars size themselves in the first frames
+  int frames = 0, rc = 0;
   while (!glfwWindowShouldClose(window)) {
     kgp::shell::BeginFrame();
     app.Frame();
-    if (!o.screenshot.empty() && started && !app.Busy()) {
+    if (!o.screenshot.empty() && ++frames > kSettleFrames && !app.Busy()) {
       kgp::shell::RenderFrame(window);  // read back before presenting
       rc = SaveScreenshot(window, o.screenshot) ? 0 : 1;
-      std::printf("%s\n", app.StateJson().c_str());
+      std::fputs((app.ResultsOpen() ? app.ResultsStateJson() : app.StateJson()).c_str(), stdout);
       break;
     }
-    started = true;
     kgp::shell::EndFrame(window, app.WantsRender());
   }
   kgp::shell::CloseWindow(window);

@@ -203,6 +203,13 @@ TEST_CASE("report: columns are found by name, in any order", "[exp][report]") {
   CHECK(stats.rows[0].behaviour == 2);
   CHECK(stats.rows[0].values[static_cast<int>(Metric::kBestFitness)] == 7);
   CHECK(stats.rows[0].values[static_cast<int>(Metric::kAvgEc)] == 3);
+  // Every column but the generation is kept by name, non-numbers as NaN.
+  REQUIRE(stats.columnNames.size() == 8);
+  CHECK(stats.columnNames.front() == "behaviour");
+  CHECK(stats.columnNames.back() == "extra");
+  REQUIRE(stats.columns.size() == 8);
+  CHECK(stats.columns[6] == std::vector<double>{7});
+  CHECK(std::isnan(stats.columns[7][0]));
 }
 
 TEST_CASE("report: malformed stats.csv is located by line and column", "[exp][report]") {
@@ -271,6 +278,84 @@ TEST_CASE("report: the page has every section and the same bytes on a second ren
   CHECK(j["table_3_3"][1]["behavioural_performance"]["rating"] == "excellent");
   CHECK(j["table_3_3"][1]["behavioural_performance"]["paper"] == "excellent");
   CHECK(j["groups"][0]["bands"]["entropy"]["median"].size() == 6);
+}
+
+// Same value, or both not finite in the same way (NaN and NaN, or an infinity that JSON turns into null).
+bool SameNumber(double a, double b) { return a == b || (std::isnan(a) && !std::isfinite(b)) || (std::isnan(b) && !std::isfinite(a)); }
+
+TEST_CASE("report: summary.json reads back into the groups and Table 3.3 it was written from", "[exp][report]") {
+  Report report = TwoByTwo();
+  std::string text = base::DumpJson(ReportSummaryJson(report, "0.1.0"));
+  Report back;
+  std::string version;
+  base::Diagnostics ds;
+  REQUIRE(ParseReportSummary(text, &back, &version, &ds));
+  CHECK(ds.empty());
+  CHECK(version == "0.1.0");
+  CHECK(back.tasks == report.tasks);
+  CHECK(back.methods == report.methods);
+  CHECK(back.runs.size() == report.runs.size());
+  CHECK(back.missingRuns == report.missingRuns);
+  CHECK(back.sources.size() == report.sources.size());
+  REQUIRE(back.groups.size() == report.groups.size());
+  for (std::size_t i = 0; i < back.groups.size(); ++i) {
+    const GroupSummary &a = report.groups[i], &b = back.groups[i];
+    CHECK(a.task == b.task);
+    CHECK(a.method == b.method);
+    CHECK(a.seeds == b.seeds);
+    CHECK(a.type3.reached == b.type3.reached);
+    CHECK(a.type3.never == b.type3.never);
+    CHECK(SameNumber(a.type3.mean, b.type3.mean));
+    for (int m = 0; m < kMetricCount; ++m) {
+      REQUIRE(a.bands[m].median.size() == b.bands[m].median.size());
+      for (std::size_t g = 0; g < a.bands[m].median.size(); ++g) {
+        CHECK(SameNumber(a.bands[m].q1[g], b.bands[m].q1[g]));
+        CHECK(SameNumber(a.bands[m].median[g], b.bands[m].median[g]));
+        CHECK(SameNumber(a.bands[m].q3[g], b.bands[m].q3[g]));
+      }
+    }
+    for (int k = 0; k < kScoreCount; ++k) {
+      CHECK(SameNumber(a.scores[k].ratio, b.scores[k].ratio));
+      CHECK(a.scores[k].rating == b.scores[k].rating);
+    }
+  }
+  REQUIRE(back.overall.size() == report.overall.size());
+  for (std::size_t i = 0; i < back.overall.size(); ++i) {
+    CHECK(back.overall[i].method == report.overall[i].method);
+    CHECK(back.overall[i].rating == report.overall[i].rating);
+  }
+  // Written again, it is the same document.
+  CHECK(base::DumpJson(ReportSummaryJson(back, "0.1.0")).size() > 0);
+  CHECK(ReportSummaryJson(back, "0.1.0")["groups"] == ReportSummaryJson(report, "0.1.0")["groups"]);
+}
+
+TEST_CASE("report: a damaged summary.json is refused with the JSON path of the problem", "[exp][report]") {
+  base::Json good = ReportSummaryJson(TwoByTwo(), "");
+  auto error = [](const base::Json& doc) {
+    Report out;
+    std::string version;
+    base::Diagnostics ds;
+    REQUIRE_FALSE(ParseReportSummary(base::DumpJson(doc), &out, &version, &ds));
+    REQUIRE(ds.size() == 1);
+    return base::FormatDiagnostic("summary.json", ds[0]);
+  };
+  base::Json doc = good;
+  doc["kgp"] = "experiment/1";
+  CHECK(error(doc).find("summary.json: /kgp: expected \"report/1\"") == 0);
+  doc = good;
+  doc["groups"][1]["bands"]["avg_sc"]["median"][2] = "x";
+  CHECK(error(doc) == "summary.json: /groups/1/bands/avg_sc/median/2: expected a number or null");
+  doc = good;
+  doc["table_3_3"][0]["size_stability"]["rating"] = "great";
+  CHECK(error(doc).find("/table_3_3/0/size_stability/rating: expected poor, average") != std::string::npos);
+  doc = good;
+  doc["groups"][0].erase("first_type3");
+  CHECK(error(doc).find("/groups/0/first_type3") != std::string::npos);
+  Report out;
+  std::string version;
+  base::Diagnostics ds;
+  CHECK_FALSE(ParseReportSummary("{\"kgp\": ", &out, &version, &ds));
+  CHECK(ds.size() == 1);
 }
 
 TEST_CASE("report: a run repeating task, method and seed is left out with a note", "[exp][report]") {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Desktop smoke test: kgp-gui opens an experiment under Xvfb, evolves a few generations, and
-# its screenshot shows the world (arena floor, bricks, the evolved robot) and the panels.
+# its screenshot shows the world (arena floor, bricks, the evolved robot) and the panels; then
+# it opens a run folder's stats.csv in the Results window, and refuses a damaged one.
 # Usage: kgp_gui_smoke.sh SOURCE_DIR KGP_GUI   (KGP_SCREENSHOT_DIR keeps the PNG)
 set -euo pipefail
 src=$1 gui=$2
@@ -48,4 +49,26 @@ assert arena > 20000, "the arena floor is not drawn"
 assert brick > 300, "no bricks drawn"
 assert robot > 50, "the evolved robot is not drawn"
 PY
+
+# A run folder opens its stats.csv in the Results window; a damaged one is refused (exit 2).
+mkdir -p "$tmp/run"
+{
+  echo "generation,best_fitness,avg_fitness,collisions,avg_size,avg_sc,avg_ec,entropy,adf_count,modules,function_set,epochs,rescues,nonfinite,behaviour"
+  echo "0,10,1,5,20,20,20,1.5,0,3,0,0,0,0,0"
+  echo "1,12,2,4,22,25,30,1.4,0,3.5,0,0,0,0,0"
+} > "$tmp/run/stats.csv"
+xvfb-run -a -s "-screen 0 1440x900x24" "$gui" "$tmp/run" --screenshot "$tmp/results.png" > "$tmp/results.json"
+python3 - "$tmp/results.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["kind"] == "stats" and r["generations"] == 2, r
+assert r["file"].endswith("/run/stats.csv"), r
+assert "modules" in r["columns"] and "adf_count" not in r["columns"], r
+PY
+echo "generation,best_fitness" > "$tmp/run/stats.csv"
+if xvfb-run -a -s "-screen 0 1440x900x24" "$gui" "$tmp/run" --screenshot "$tmp/bad.png" 2> "$tmp/bad.err"; then
+  echo "a damaged stats.csv was accepted"; exit 1
+fi
+grep -q "run/stats.csv:1:1: not a kgp stats.csv header" "$tmp/bad.err" || { cat "$tmp/bad.err"; exit 1; }
+
 echo "kgp-gui smoke test passed ($shot)"

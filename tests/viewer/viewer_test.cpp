@@ -11,27 +11,17 @@
 #include "core/viewer/session.h"
 #include "core/viewer/stats_columns.h"
 #include "core/viewer/world_view.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/exp/exp_test_util.h"
 
 using namespace kgp;
 
+using exp::testing::ReadFromRepo;
+
 namespace {
 
-bool ReadFromRepo(const std::string& path, std::string* text, std::string* error) {
-  *text = sim::testing::ReadText(sim::testing::SourcePath(path));
-  if (text->empty()) *error = "cannot open '" + path + "'";
-  return !text->empty();
-}
-
 exp::ExperimentDef Small() {
-  std::string file = "assets/experiments/obstacle_tree.json", text, error;
-  REQUIRE(ReadFromRepo(file, &text, &error));
-  exp::ExperimentDef def;
-  base::Diagnostics ds;
-  REQUIRE(exp::LoadExperiment(text, file, ReadFromRepo,
-                              {"evolution.population=10", "evolution.generations=2", "evolution.steps_per_eval=2"}, &def,
-                              &ds));
-  return def;
+  return exp::testing::LoadAsset("obstacle_tree",
+                                 {"evolution.population=10", "evolution.generations=2", "evolution.steps_per_eval=2"});
 }
 
 }  // namespace

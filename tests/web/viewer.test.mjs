@@ -24,14 +24,23 @@ after(async () => {
   await server?.close();
 });
 
-// `kgp run` on an experiment file: the native binary when built, else the WebAssembly one.
-function kgpRunCsv(experimentFile, generations) {
+// The command-line kgp: the native binary when built, else the WebAssembly one.
+function kgp(args) {
+  const native = process.env.KGP_NATIVE_KGP;
+  if (native && existsSync(native)) execFileSync(native, args, { cwd: SOURCE });
+  else execFileSync('node', ['--no-experimental-fetch', process.env.KGP_WASM_KGP, ...args], { cwd: SOURCE });
+}
+
+// `kgp run` on an experiment file into a new folder (the caller removes it).
+function kgpRun(experimentFile, generations) {
   const out = mkdtempSync(join(tmpdir(), 'kgp-run-'));
-  const args = ['run', experimentFile, '--generations', String(generations), '--out', join(out, 'run'), '--quiet'];
+  kgp(['run', experimentFile, '--generations', String(generations), '--out', join(out, 'run'), '--quiet']);
+  return out;
+}
+
+function kgpRunCsv(experimentFile, generations) {
+  const out = kgpRun(experimentFile, generations);
   try {
-    const native = process.env.KGP_NATIVE_KGP;
-    if (native && existsSync(native)) execFileSync(native, args, { cwd: SOURCE });
-    else execFileSync('node', ['--no-experimental-fetch', process.env.KGP_WASM_KGP, ...args], { cwd: SOURCE });
     return readFileSync(join(out, 'run/stats.csv'), 'utf8');
   } finally {
     rmSync(out, { recursive: true, force: true });
@@ -301,4 +310,41 @@ test('a link over 2000 characters warns and offers the experiment as a file', as
   await page.click('#share-close');
   assert.equal(await page.isVisible('#share'), false);
   await page.close();
+});
+
+test("a run's stats.csv and a report's summary.json open in the Results window", async () => {
+  const out = kgpRun('assets/experiments/wall_arl.json', 3);
+  try {
+    kgp(['report', join(out, 'run'), '-o', join(out, 'report.html')]);
+    const { page, errors } = await openApp(browser.context, server.url);
+    const before = await page.evaluate(() => window.kgp.state());
+    // Through the page's file input, as the Open... button does.
+    await page.setInputFiles('#open-file', join(out, 'summary.json'));
+    await page.waitForFunction(() => window.kgp.results().kind === 'summary');
+    const summary = await page.evaluate(() => window.kgp.results());
+    assert.deepEqual(summary.tasks, ['wall']);
+    assert.deepEqual(summary.methods, ['arl']);
+    assert.equal(summary.runs, 1);
+    assert.deepEqual(summary.table[0].paper, ['excellent', 'excellent', 'excellent']);
+    await new Promise((r) => setTimeout(r, 300));
+    await shot(page, 'results-summary.png');
+
+    await page.setInputFiles('#open-file', join(out, 'run/stats.csv'));
+    await page.waitForFunction(() => window.kgp.results().kind === 'stats');
+    const stats = await page.evaluate(() => window.kgp.results());
+    assert.equal(stats.generations, 3);
+    assert.ok(stats.columns.includes('function_set') && stats.columns.includes('avg_ec'), stats.columns.join());
+
+    // A damaged file is refused with its name and place, and the Results window keeps the last one.
+    const bad = await page.evaluate(() => window.kgp.openFile('bad/summary.json', '{"kgp": "report/1", "groups": 3}'));
+    assert.equal(bad.ok, false);
+    assert.match(bad.errors[0], /^bad\/summary\.json: \/missing_runs: expected a whole number/);
+    assert.equal((await page.evaluate(() => window.kgp.results())).kind, 'stats');
+    // The run behind it is untouched.
+    assert.equal((await page.evaluate(() => window.kgp.state())).experiment, before.experiment);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    rmSync(out, { recursive: true, force: true });
+  }
 });

@@ -11,6 +11,7 @@
 #include "core/base/json.h"
 #include "core/sim/controller.h"
 #include "core/viewer/app.h"
+#include "core/viewer/results.h"
 #include "core/viewer/stats_columns.h"
 #include "core/viewer/world_view.h"
 #include "imgui.h"
@@ -52,6 +53,9 @@ struct App::Impl {
   base::Diagnostics loadDiagnostics;
 
   std::unique_ptr<Watch> watch;
+  std::unique_ptr<Results> results;  // the Results window's file, shown while resultsOpen
+  bool resultsOpen = false;
+  bool resultsFocus = false;  // bring the Results window to the front in the next frame
   bool compare = false;
   std::vector<std::unique_ptr<CompareRun>> compareRuns;
 

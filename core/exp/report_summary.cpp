@@ -1,0 +1,288 @@
+// summary.csv and summary.json: the report's numbers for other tools, and summary.json read
+// back for the viewer.
+#include <cmath>
+#include <limits>
+
+#include "core/exp/report.h"
+#include "core/expr/fitness.h"
+
+namespace kgp::exp {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string CsvNum(double v) { return std::isfinite(v) ? expr::FormatNumber(v) : std::isinf(v) ? "inf" : ""; }
+base::Json JsonNum(double v) { return std::isfinite(v) ? base::Json(v) : base::Json(nullptr); }
+
+base::Json OccurrenceJson(const FirstOccurrence& o) {
+  return {{"reached", o.reached}, {"never", o.never}, {"min", JsonNum(o.min)}, {"mean", JsonNum(o.mean)}, {"max", JsonNum(o.max)}};
+}
+
+base::Json NumArray(const std::vector<double>& v) {
+  base::Json a = base::Json::array();
+  for (double x : v) a.push_back(JsonNum(x));
+  return a;
+}
+
+}  // namespace
+
+std::string ReportSummaryCsv(const Report& report) {
+  std::string s = "task,method,runs,generations,behaviour_known";
+  for (const char* t : {"type2", "type3"})
+    for (const char* c : {"reached", "never", "min", "mean", "max"}) s += std::string(",") + t + "_" + c;
+  for (int m = 0; m < kMetricCount; ++m) s += std::string(",final_") + MetricColumnName(Metric(m)) + "_mean";
+  for (int k = 0; k < kScoreCount; ++k) {
+    const std::string key = ScoreKey(Score(k));
+    s += "," + key + "," + key + "_ratio," + key + "_rating";
+  }
+  s += "\n";
+  for (const GroupSummary& g : report.groups) {
+    s += g.task + "," + g.method + "," + std::to_string(g.runs) + "," + std::to_string(g.generations) + "," +
+         std::to_string(g.behaviourKnown);
+    for (const FirstOccurrence* o : {&g.type2, &g.type3})
+      s += "," + std::to_string(o->reached) + "," + std::to_string(o->never) + "," + CsvNum(o->min) + "," + CsvNum(o->mean) +
+           "," + CsvNum(o->max);
+    for (int m = 0; m < kMetricCount; ++m) s += "," + CsvNum(g.finalMean[m]);
+    for (const RatedScore& r : g.scores) s += "," + CsvNum(r.value) + "," + CsvNum(r.ratio) + "," + RatingName(r.rating);
+    s += "\n";
+  }
+  return s;
+}
+
+base::Json ReportSummaryJson(const Report& report, std::string_view version) {
+  base::Json groups = base::Json::array();
+  for (const GroupSummary& g : report.groups) {
+    base::Json finals = base::Json::object(), bands = base::Json::object(), scores = base::Json::object();
+    for (int m = 0; m < kMetricCount; ++m) {
+      finals[MetricColumnName(Metric(m))] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
+      bands[MetricColumnName(Metric(m))] = {
+          {"q1", NumArray(g.bands[m].q1)}, {"median", NumArray(g.bands[m].median)}, {"q3", NumArray(g.bands[m].q3)}};
+    }
+    for (int k = 0; k < kScoreCount; ++k)
+      scores[ScoreKey(Score(k))] = {{"value", JsonNum(g.scores[k].value)},
+                                    {"ratio", JsonNum(g.scores[k].ratio)},
+                                    {"rating", RatingName(g.scores[k].rating)}};
+    groups.push_back({{"task", g.task},
+                      {"method", g.method},
+                      {"runs", g.runs},
+                      {"generations", g.generations},
+                      {"seeds", g.seeds},
+                      {"behaviour_known", g.behaviourKnown},
+                      {"first_type2", OccurrenceJson(g.type2)},
+                      {"first_type3", OccurrenceJson(g.type3)},
+                      {"final", finals},
+                      {"scores", scores},
+                      {"bands", bands}});
+  }
+  base::Json table = base::Json::array();
+  for (const OverallRow& row : report.overall) {
+    base::Json r = {{"method", row.method}};
+    for (int k = 0; k < kScoreCount; ++k)
+      r[ScoreKey(Score(k))] = {{"ratio", JsonNum(row.ratio[k])},
+                               {"rating", RatingName(row.rating[k])},
+                               {"paper", RatingName(PaperRating(row.method, Score(k)))}};
+    table.push_back(r);
+  }
+  base::Json sources = base::Json::array();
+  for (const ReportSource& src : report.sources)
+    sources.push_back({{"path", src.path},
+                       {"batch", src.batch},
+                       {"name", src.planName},
+                       {"seeds", src.seeds},
+                       {"settings", src.settings},
+                       {"listed_runs", src.listedRuns},
+                       {"missing", src.missing}});
+  base::Json j = {{"kgp", kReportKind},
+                  {"runs", report.runs.size()},
+                  {"missing_runs", report.missingRuns},
+                  {"behaviour_unknown_runs", report.behaviourUnknownRuns},
+                  {"sources", sources},
+                  {"notes", report.notes},
+                  {"rating_thresholds", {{"excellent_at_most", kExcellentRatio}, {"poor_at_least", kPoorRatio}}},
+                  {"groups", groups},
+                  {"table_3_3", table}};
+  if (!version.empty()) j["version"] = std::string(version);
+  return j;
+}
+
+// --- Reading summary.json back ----------------------------------------------------------------
+
+namespace {
+
+// A lenient reader of the summary: keys it does not know are ignored (newer writers may add
+// some), each key it reads must have the type the writer gives it.
+class SummaryReader {
+ public:
+  explicit SummaryReader(base::Diagnostics* errors) : errors_(errors) {}
+
+  bool Fail(const std::string& path, const std::string& what) {
+    errors_->push_back(base::PathError(path, "expected " + what));
+    return false;
+  }
+  // The member `key` of object `o` (at `path`), or nullptr after an error.
+  const base::Json* Member(const base::Json& o, const std::string& path, const char* key, const char* what) {
+    if (!o.is_object()) return Fail(path, "an object"), nullptr;
+    auto it = o.find(key);
+    if (it == o.end()) return Fail(base::JoinPath(path, key), what), nullptr;
+    return &*it;
+  }
+  bool String(const base::Json& o, const std::string& path, const char* key, std::string* out) {
+    const base::Json* v = Member(o, path, key, "a string");
+    if (!v) return false;
+    if (!v->is_string()) return Fail(base::JoinPath(path, key), "a string");
+    *out = v->get<std::string>();
+    return true;
+  }
+  bool Int(const base::Json& o, const std::string& path, const char* key, int* out) {
+    const base::Json* v = Member(o, path, key, "a whole number");
+    if (!v) return false;
+    if (!v->is_number_integer() || *v < 0 || *v > 1000000000) return Fail(base::JoinPath(path, key), "a whole number");
+    *out = v->get<int>();
+    return true;
+  }
+  // A number, or null for "not available" (NaN).
+  bool Number(const base::Json& v, const std::string& path, double* out) {
+    if (v.is_null()) return *out = kNaN, true;
+    if (!v.is_number()) return Fail(path, "a number or null");
+    *out = v.get<double>();
+    return true;
+  }
+  bool Number(const base::Json& o, const std::string& path, const char* key, double* out) {
+    const base::Json* v = Member(o, path, key, "a number or null");
+    return v && Number(*v, base::JoinPath(path, key), out);
+  }
+  bool Numbers(const base::Json& o, const std::string& path, const char* key, std::vector<double>* out) {
+    const base::Json* v = Member(o, path, key, "an array of numbers");
+    if (!v) return false;
+    const std::string at = base::JoinPath(path, key);
+    if (!v->is_array()) return Fail(at, "an array of numbers");
+    out->assign(v->size(), kNaN);
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (!Number((*v)[i], base::JoinPath(at, i), &(*out)[i])) return false;
+    return true;
+  }
+  bool Rated(const base::Json& o, const std::string& path, const char* key, Rating* out) {
+    std::string name;
+    if (!String(o, path, key, &name)) return false;
+    for (Rating r : {Rating::kUnknown, Rating::kPoor, Rating::kAverage, Rating::kExcellent})
+      if (name == RatingName(r)) return *out = r, true;
+    return Fail(base::JoinPath(path, key), "poor, average, excellent or unknown");
+  }
+  bool Occurrence(const base::Json& o, const std::string& path, const char* key, FirstOccurrence* out) {
+    const base::Json* v = Member(o, path, key, "an object");
+    const std::string at = base::JoinPath(path, key);
+    return v && Int(*v, at, "reached", &out->reached) && Int(*v, at, "never", &out->never) &&
+           Number(*v, at, "min", &out->min) && Number(*v, at, "mean", &out->mean) && Number(*v, at, "max", &out->max);
+  }
+  bool Array(const base::Json& o, const std::string& path, const char* key, const base::Json** out) {
+    *out = Member(o, path, key, "an array");
+    if (*out && !(*out)->is_array()) return Fail(base::JoinPath(path, key), "an array");
+    return *out != nullptr;
+  }
+
+ private:
+  base::Diagnostics* errors_;
+};
+
+bool ReadGroup(SummaryReader& r, const base::Json& g, const std::string& at, GroupSummary* out) {
+  const base::Json *seeds = nullptr, *bands = nullptr, *scores = nullptr, *finals = nullptr;
+  if (!r.String(g, at, "task", &out->task) || !r.String(g, at, "method", &out->method) ||
+      !r.Int(g, at, "runs", &out->runs) || !r.Int(g, at, "generations", &out->generations) ||
+      !r.Int(g, at, "behaviour_known", &out->behaviourKnown) || !r.Occurrence(g, at, "first_type2", &out->type2) ||
+      !r.Occurrence(g, at, "first_type3", &out->type3) || !r.Array(g, at, "seeds", &seeds) ||
+      !(bands = r.Member(g, at, "bands", "an object")) || !(scores = r.Member(g, at, "scores", "an object")) ||
+      !(finals = r.Member(g, at, "final", "an object")))
+    return false;
+  for (std::size_t i = 0; i < seeds->size(); ++i) {
+    if (!(*seeds)[i].is_number_unsigned()) return r.Fail(base::JoinPath(base::JoinPath(at, "seeds"), i), "a seed");
+    out->seeds.push_back((*seeds)[i].get<std::uint64_t>());
+  }
+  for (int m = 0; m < kMetricCount; ++m) {
+    const char* name = MetricColumnName(Metric(m));
+    const std::string bandAt = base::JoinPath(at, "bands"), finalAt = base::JoinPath(at, "final");
+    const base::Json* band = r.Member(*bands, bandAt, name, "an object");
+    const base::Json* last = r.Member(*finals, finalAt, name, "an object");
+    Band& b = out->bands[m];
+    const std::string here = base::JoinPath(bandAt, name), lastAt = base::JoinPath(finalAt, name);
+    if (!band || !last || !r.Numbers(*band, here, "q1", &b.q1) || !r.Numbers(*band, here, "median", &b.median) ||
+        !r.Numbers(*band, here, "q3", &b.q3) || !r.Number(*last, lastAt, "mean", &out->finalMean[m]) ||
+        !r.Number(*last, lastAt, "sd", &out->finalSd[m]))
+      return false;
+  }
+  for (int k = 0; k < kScoreCount; ++k) {
+    const std::string scoresAt = base::JoinPath(at, "scores");
+    const base::Json* score = r.Member(*scores, scoresAt, ScoreKey(Score(k)), "an object");
+    const std::string here = base::JoinPath(scoresAt, ScoreKey(Score(k)));
+    RatedScore& s = out->scores[k];
+    if (!score || !r.Number(*score, here, "value", &s.value) || !r.Number(*score, here, "ratio", &s.ratio) ||
+        !r.Rated(*score, here, "rating", &s.rating))
+      return false;
+  }
+  return true;
+}
+
+bool ReadOverallRow(SummaryReader& r, const base::Json& row, const std::string& at, OverallRow* out) {
+  if (!r.String(row, at, "method", &out->method)) return false;
+  for (int k = 0; k < kScoreCount; ++k) {
+    const base::Json* score = r.Member(row, at, ScoreKey(Score(k)), "an object");
+    const std::string here = base::JoinPath(at, ScoreKey(Score(k)));
+    if (!score || !r.Number(*score, here, "ratio", &out->ratio[k]) || !r.Rated(*score, here, "rating", &out->rating[k]))
+      return false;
+  }
+  return true;
+}
+
+void AddInOrder(std::vector<std::string>* list, const std::string& name) {
+  for (const std::string& s : *list)
+    if (s == name) return;
+  list->push_back(name);
+}
+
+}  // namespace
+
+bool ParseReportSummary(std::string_view json, Report* out, std::string* version, base::Diagnostics* errors) {
+  base::Json doc;
+  if (!base::ParseJson(json, &doc, errors)) return false;
+  SummaryReader r(errors);
+  std::string kind;
+  if (!r.String(doc, "", "kgp", &kind)) return false;
+  if (kind != kReportKind) return r.Fail("/kgp", std::string("\"") + kReportKind + "\" (a kgp report's summary.json)");
+  Report report;
+  const base::Json *groups = nullptr, *table = nullptr;
+  if (!r.Int(doc, "", "missing_runs", &report.missingRuns) ||
+      !r.Int(doc, "", "behaviour_unknown_runs", &report.behaviourUnknownRuns) || !r.Array(doc, "", "groups", &groups) ||
+      !r.Array(doc, "", "table_3_3", &table))
+    return false;
+  for (std::size_t i = 0; i < groups->size(); ++i) {
+    GroupSummary g;
+    if (!ReadGroup(r, (*groups)[i], base::JoinPath("/groups", i), &g)) return false;
+    AddInOrder(&report.tasks, g.task);
+    AddInOrder(&report.methods, g.method);
+    for (std::uint64_t seed : g.seeds)
+      report.runs.push_back({"", g.task, g.method, seed, g.generations, g.behaviourKnown > 0});
+    report.groups.push_back(std::move(g));
+  }
+  for (std::size_t i = 0; i < table->size(); ++i) {
+    OverallRow row;
+    if (!ReadOverallRow(r, (*table)[i], base::JoinPath("/table_3_3", i), &row)) return false;
+    report.overall.push_back(std::move(row));
+  }
+  const base::Json* sources = doc.contains("sources") && doc["sources"].is_array() ? &doc["sources"] : nullptr;
+  for (std::size_t i = 0; sources && i < sources->size(); ++i) {
+    ReportSource src;
+    const base::Json& o = (*sources)[i];
+    const std::string at = base::JoinPath("/sources", i);
+    if (!r.String(o, at, "path", &src.path) || !r.String(o, at, "name", &src.planName) || !r.Int(o, at, "seeds", &src.seeds))
+      return false;
+    src.batch = o.contains("batch") && o["batch"] == true;
+    report.sources.push_back(std::move(src));
+  }
+  if (doc.contains("notes") && doc["notes"].is_array())
+    for (const base::Json& n : doc["notes"])
+      if (n.is_string()) report.notes.push_back(n.get<std::string>());
+  *version = doc.contains("version") && doc["version"].is_string() ? doc["version"].get<std::string>() : "";
+  *out = std::move(report);
+  return true;
+}
+
+}  // namespace kgp::exp
