@@ -73,6 +73,9 @@ constexpr Pattern kLightPatterns[kPatternCount] = {
     {{{6, 100}, {7, 100}, {6, 100}, {7, 100}}},
 };
 constexpr double kChangedUnits = 0.5;  // smaller command differences are not a response
+// The probes ask 10 questions per probed step, most of a measurement's cost: every 4th step is
+// probed (500 of the default 2000), which samples the same fractions at a third of the cost.
+constexpr std::int64_t kProbeEverySteps = 4;
 
 // The IR or the light readings of a sensor vector.
 std::int32_t* Channel(sim::SensorReadings& s, bool ir) { return ir ? s.ir : s.light; }
@@ -130,7 +133,7 @@ class BehaviourObserver final : public sim::StepObserver {
     if (robot != 0) return;
     Motion(state);
     Senses(state);
-    if (step < steps_) ProbeAll(state.sensors);  // what the controller reads next
+    if (step < steps_ && step % kProbeEverySteps == 0) ProbeAll(state.sensors);  // what it reads next
   }
 
   BehaviourMetrics Result(const sim::RobotSummary& summary, double stepSeconds) const;

@@ -4,8 +4,8 @@
 //   exp::BehaviourReport rep = exp::MeasureBehaviour(world, controllers, *probe, 2000);
 //   exp::Behaviour b = exp::ClassifyBehaviour(exp::TaskKind::kObstacle, rep.metrics);
 //
-// The probe is a second instance of the measured controller. Before every step the probe is
-// given the driver's state (SaveState/RestoreState) and fed copies of the observed sensors with
+// The probe is a second instance of the measured controller. Before every 4th step the probe
+// is given the driver's state (SaveState/RestoreState) and fed copies of the observed sensors with
 // the IR or light part replaced by fixed patterns ("obstacle left", "bright ahead", ...); if its
 // commands differ from those for free space / darkness, the controller uses those sensors. The
 // driver itself never sees a probe, so the run is exactly the plain `kgp eval` run.
