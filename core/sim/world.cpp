@@ -188,6 +188,11 @@ void World::ApplyMotorNoise() {
     }
     double left = s.state.command.left * k.speedPerUnit * noiseLeft;
     double right = s.state.command.right * k.speedPerUnit * noiseRight;
+    if (k.maxAcceleration > 0) {  // each wheel moves from its last speed towards the command
+      const double most = k.maxAcceleration * StepSeconds();
+      left = s.state.wheelSpeed[0] + Clamp(left - s.state.wheelSpeed[0], -most, most);
+      right = s.state.wheelSpeed[1] + Clamp(right - s.state.wheelSpeed[1], -most, most);
+    }
     s.state.wheelSpeed[0] = left;
     s.state.wheelSpeed[1] = right;
     s.speed = 0.5 * (left + right);

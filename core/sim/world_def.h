@@ -47,6 +47,8 @@ struct KheperaDef {
   double wheelBase = 53;      ///< mm between the wheels
   double speedPerUnit = 8;    ///< mm/s of wheel speed per motor command unit
   double maxCommand = 10;     ///< commands are clamped to ±maxCommand units (at most 127)
+  /// mm/s² a wheel's speed may change by at most (0: at once, the classic simulator's model)
+  double maxAcceleration = 0;
   double mass = 80;           ///< g
   int irRays = 3;             ///< rays per IR sensor across its cone
   double irConeDeg = 15;      ///< half-angle of the IR cone, degrees

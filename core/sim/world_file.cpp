@@ -76,6 +76,7 @@ void ReadKhepera(const Json& j, const std::string& path, KheperaDef* k, Diagnost
   r.Number("wheel_base", &k->wheelBase, 5, 500);
   r.Number("speed_per_unit", &k->speedPerUnit, 0.01, 1000);
   r.Number("max_command", &k->maxCommand, 1, 127);
+  r.Number("max_acceleration", &k->maxAcceleration, 0, 1e6);
   r.Number("mass", &k->mass, 1, 1e6);
   r.Int("ir_rays", &k->irRays, 1, 15);
   r.Number("ir_cone_deg", &k->irConeDeg, 0, 45);
@@ -168,6 +169,7 @@ Json WorldToJson(const WorldDef& w) {
   if (w.khepera.wheelBase != kd.wheelBase) k["wheel_base"] = w.khepera.wheelBase;
   if (w.khepera.speedPerUnit != kd.speedPerUnit) k["speed_per_unit"] = w.khepera.speedPerUnit;
   if (w.khepera.maxCommand != kd.maxCommand) k["max_command"] = w.khepera.maxCommand;
+  if (w.khepera.maxAcceleration != kd.maxAcceleration) k["max_acceleration"] = w.khepera.maxAcceleration;
   if (w.khepera.mass != kd.mass) k["mass"] = w.khepera.mass;
   if (w.khepera.irRays != kd.irRays) k["ir_rays"] = w.khepera.irRays;
   if (w.khepera.irConeDeg != kd.irConeDeg) k["ir_cone_deg"] = w.khepera.irConeDeg;

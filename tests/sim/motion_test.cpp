@@ -122,6 +122,29 @@ TEST_CASE("a robot pushing a box moves it, and the box stops when no longer push
   CHECK(world.FindObject(boxId)->pos.x == restX);  // at rest
 }
 
+TEST_CASE("with max_acceleration a wheel's speed changes by at most that much per second", "[sim][motion]") {
+  WorldDef def = EmptyArena({200, 500}, 0);
+  def.khepera.maxAcceleration = 400;  // mm/s²: 40 mm/s per 100 ms step, 5 command units
+  World world(def, 1);
+  auto wheels = [&] { return world.Robot(world.RobotAt(0)).wheelSpeed[0]; };
+  const double expected[] = {40, 80, 80, 40, 0, -40, -80, -80};
+  for (int i = 0; i < 8; ++i) {
+    Drive(world, i < 3 ? MotorCommand{10, 10} : MotorCommand{-10, -10}, 1);
+    CHECK(wheels() == Approx(expected[i]).margin(1e-9));
+    CHECK(world.Robot(world.RobotAt(0)).wheelSpeed[1] == wheels());
+  }
+  // 0.1 s at each of the speeds above: 4 + 8 + 8 + 4 + 0 - 4 - 8 - 8 mm.
+  CHECK(world.Robot(world.RobotAt(0)).pose.pos.x == Approx(204).margin(1e-9));
+
+  // Reversing every step, as an exploit of instant reversal would, goes nowhere fast.
+  def.khepera.maxAcceleration = 200;
+  World jitter(def, 1);
+  for (int i = 0; i < 40; ++i) Drive(jitter, i % 2 == 0 ? MotorCommand{10, 10} : MotorCommand{-10, -10}, 1);
+  const RobotState& r = jitter.Robot(jitter.RobotAt(0));
+  CHECK(std::fabs(r.wheelSpeed[0]) <= 20 + 1e-9);
+  CHECK(r.distance < 0.1 * 40 * 20 + 1e-9);  // never faster than 20 mm/s, against 80 without the limit
+}
+
 TEST_CASE("motor noise varies wheel speeds within ±5 %", "[sim][motion]") {
   WorldDef def = EmptyArena({100, 500}, 0);
   def.noise.motor = 0.05;

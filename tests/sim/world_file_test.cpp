@@ -45,6 +45,7 @@ TEST_CASE("every field survives a save and load", "[sim][files]") {
   w.substeps = 4;
   w.lightOcclusion = true;
   w.khepera.maxCommand = 20;
+  w.khepera.maxAcceleration = 400;
   w.khepera.irRays = 5;
   w.noise = {0.01, 0.2, 0};
   ObjectDef box;
@@ -78,6 +79,7 @@ TEST_CASE("every field survives a save and load", "[sim][files]") {
   CHECK(back.objects[2].range == 300);
   CHECK(back.robots[1].heading == -90);
   CHECK(back.khepera.irRays == 5);
+  CHECK(back.khepera.maxAcceleration == 400);
   CHECK(back.lightOcclusion);
 }
 
@@ -118,6 +120,8 @@ TEST_CASE("bad world files give located errors", "[sim][files]") {
         "w.json: /robots/0/pos: the robot does not fit inside the arena there");
   CHECK(FirstError(R"({"kgp": "world/1", "khepera": {"max_command": 200}})") ==
         "w.json: /khepera/max_command: value 200.0 is out of range [1.0, 127.0]");
+  CHECK(FirstError(R"({"kgp": "world/1", "khepera": {"max_acceleration": -1}})") ==
+        "w.json: /khepera/max_acceleration: value -1.0 is out of range [0.0, 1000000.0]");
   CHECK(FirstError(R"({"kgp": "world/1", "substeps": 1.5})") ==
         "w.json: /substeps: expected an integer, found a fraction");
   CHECK(FirstError("[1, 2]") == "w.json: /: expected an object, found an array");

@@ -12,11 +12,12 @@ using namespace kgp::sim::testing;
 
 namespace {
 
-WorldDef Crowded() {
+WorldDef Crowded(double maxAcceleration = 0) {
   WorldDef def;
   base::Diagnostics ds;
   REQUIRE(ParseWorld(ReadText(SourcePath("assets/worlds/default.json")), &def, &ds));
   def.robots = {{{500, 600}, 0}, {{560, 330}, 180}, {{150, 850}, -45}};  // the second pushes the box
+  def.khepera.maxAcceleration = maxAcceleration;
   return def;
 }
 
@@ -29,7 +30,8 @@ void Run(World& world, int steps) {
 }  // namespace
 
 TEST_CASE("a restored world continues exactly like the original", "[sim][state]") {
-  World original(Crowded(), 5);
+  const double maxAcceleration = GENERATE(0.0, 400.0);  // with it, wheel speeds carry over steps
+  World original(Crowded(maxAcceleration), 5);
   Run(original, 700);
   original.ResetPhysics();
   base::Json state = original.SaveState();
@@ -39,7 +41,7 @@ TEST_CASE("a restored world continues exactly like the original", "[sim][state]"
   REQUIRE(base::ParseJson(state.dump(), &reread, &ds));
   Run(original, 1500);
 
-  World restored(Crowded(), 999);  // a different seed: the noise streams come from the state
+  World restored(Crowded(maxAcceleration), 999);  // a different seed: the noise streams come from the state
   REQUIRE(restored.RestoreState(reread, "/world", &ds));
   Run(restored, 1500);
   CHECK(restored.StateHash() == original.StateHash());
