@@ -236,6 +236,14 @@ bool ParseRunInfo(std::string_view experimentJson, RunInfo* out, base::Diagnosti
     return false;
   }
   info.generations = (*evo)["generations"].get<int>();
+  if (evo->contains("classify_every")) {
+    const base::Json& every = (*evo)["classify_every"];
+    if (!every.is_number_integer() || every.get<long long>() < 0 || every.get<long long>() > 100000000) {
+      errors->push_back(base::PathError("/evolution/classify_every", "expected a non-negative integer"));
+      return false;
+    }
+    info.classifyEvery = every.get<int>();
+  }
   *out = std::move(info);
   return true;
 }
@@ -273,6 +281,13 @@ const char* ScoreLabel(Score s) { return kScoreLabels[static_cast<int>(s)]; }
 Rating PaperRating(const std::string& method, Score s) {
   int rank = MethodRank(method);
   return rank < 5 ? kPaperTable[rank][static_cast<int>(s)] : Rating::kUnknown;
+}
+
+std::string ClassificationInterval(int classifyEvery) {
+  if (classifyEvery < 0) return "at differing intervals";
+  if (classifyEvery == 0) return "never";
+  if (classifyEvery == 1) return "after every generation";
+  return "after every " + std::to_string(classifyEvery) + " generations";
 }
 
 const char* RatingName(Rating r) {
@@ -404,7 +419,9 @@ GroupSummary Summarise(const std::vector<const ReportRun*>& runs) {
   s.task = runs.front()->info.task;
   s.method = runs.front()->info.method;
   s.runs = static_cast<int>(runs.size());
+  s.classifyEvery = runs.front()->info.classifyEvery;
   for (const ReportRun* r : runs) {
+    if (r->info.classifyEvery != s.classifyEvery) s.classifyEvery = -1;
     s.generations = std::max(s.generations, static_cast<int>(r->stats.rows.size()));
     s.seeds.push_back(r->info.seed);
     if (BehaviourKnown(r->stats)) ++s.behaviourKnown;
@@ -857,11 +874,27 @@ std::string FinalTable(const std::vector<const GroupSummary*>& groups) {
   return s + "</table>";
 }
 
+// How often the task's champions were classified, which bounds how exactly a first generation is known.
+std::string ClassificationNote(const std::vector<const GroupSummary*>& groups) {
+  bool same = true;
+  for (const GroupSummary* g : groups) same = same && g->classifyEvery == groups.front()->classifyEvery;
+  std::string when;
+  if (same) {
+    when = ClassificationInterval(groups.front()->classifyEvery);
+  } else {
+    for (const GroupSummary* g : groups)
+      when += (when.empty() ? "" : "; ") + MethodTitle(g->method) + " " + ClassificationInterval(g->classifyEvery);
+  }
+  return "Champions were classified " + Escape(when) +
+         " (<code>evolution.classify_every</code>), so a first generation is known to within that interval.";
+}
+
 std::string TaskSection(const Report& report, const std::string& task) {
   std::vector<const GroupSummary*> groups = GroupsOf(report, task);
   std::string s = "<section id=\"task-" + Escape(task) + "\"><h2>" + Escape(TaskTitle(task)) + "</h2>";
   s += Legend(report, groups);
   s += "<h3>First Type 2 and Type 3 behaviour (as the paper's Figs 3.3, 3.5, 3.7)</h3>";
+  s += "<p>" + ClassificationNote(groups) + "</p>";
   s += FirstOccurrenceChart(report, task);
   s += OccurrenceTable(groups);
   s += "<h3>Entropy, size and complexity per generation (as Figs 3.9–3.13), over seeds</h3><div class=\"charts\">";

@@ -63,6 +63,7 @@ struct RunInfo {
   std::string experiment;  ///< the experiment's name
   std::uint64_t seed = 0;
   int generations = 0;     ///< evolution.generations: rows of a finished run
+  int classifyEvery = 10;  ///< evolution.classify_every (its default when absent; 0: never)
 };
 
 /// Reads an experiment/1 document (as a run folder holds it); false with errors by JSON path.
@@ -117,6 +118,9 @@ const char* MetricLabel(Metric m);
 /// A score's summary key ("size_stability") and label ("size stability").
 const char* ScoreKey(Score s);
 const char* ScoreLabel(Score s);
+/// GroupSummary::classifyEvery in words: "after every generation", "after every 10
+/// generations", "never" (0) or "at differing intervals" (-1).
+std::string ClassificationInterval(int classifyEvery);
 /// The paper's Table 3.3 rating of tree, linear, adf, ma or arl (kUnknown for other methods).
 Rating PaperRating(const std::string& method, Score s);
 
@@ -134,6 +138,7 @@ struct GroupSummary {
   int generations = 0;                     ///< the longest run's
   std::vector<std::uint64_t> seeds;        ///< in run order
   int behaviourKnown = 0;                  ///< runs with a behaviour column and some classified row
+  int classifyEvery = 0;                   ///< the runs' evolution.classify_every; -1 when they differ
   FirstOccurrence type2, type3;
   std::array<Band, kMetricCount> bands;
   std::array<double, kMetricCount> finalMean{}, finalSd{};  ///< over the runs' last rows

@@ -68,6 +68,7 @@ base::Json ReportSummaryJson(const Report& report, std::string_view version) {
                       {"generations", g.generations},
                       {"seeds", g.seeds},
                       {"behaviour_known", g.behaviourKnown},
+                      {"classify_every", g.classifyEvery},
                       {"first_type2", OccurrenceJson(g.type2)},
                       {"first_type3", OccurrenceJson(g.type3)},
                       {"final", finals},
@@ -184,11 +185,20 @@ class SummaryReader {
   base::Diagnostics* errors_;
 };
 
+// classify_every: -1 (runs differ) or more; absent in summaries written before it existed.
+bool ClassifyEvery(SummaryReader& r, const base::Json& g, const std::string& at, int* out) {
+  if (!g.is_object() || !g.contains("classify_every")) return *out = 10, true;
+  const base::Json& v = g["classify_every"];
+  if (v.is_number_integer() && v >= -1 && v <= 100000000) return *out = v.get<int>(), true;
+  return r.Fail(base::JoinPath(at, "classify_every"), "-1 or a whole number");
+}
+
 bool ReadGroup(SummaryReader& r, const base::Json& g, const std::string& at, GroupSummary* out) {
   const base::Json *seeds = nullptr, *bands = nullptr, *scores = nullptr, *finals = nullptr;
   if (!r.String(g, at, "task", &out->task) || !r.String(g, at, "method", &out->method) ||
       !r.Int(g, at, "runs", &out->runs) || !r.Int(g, at, "generations", &out->generations) ||
-      !r.Int(g, at, "behaviour_known", &out->behaviourKnown) || !r.Occurrence(g, at, "first_type2", &out->type2) ||
+      !r.Int(g, at, "behaviour_known", &out->behaviourKnown) || !ClassifyEvery(r, g, at, &out->classifyEvery) ||
+      !r.Occurrence(g, at, "first_type2", &out->type2) ||
       !r.Occurrence(g, at, "first_type3", &out->type3) || !r.Array(g, at, "seeds", &seeds) ||
       !(bands = r.Member(g, at, "bands", "an object")) || !(scores = r.Member(g, at, "scores", "an object")) ||
       !(finals = r.Member(g, at, "final", "an object")))

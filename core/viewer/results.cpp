@@ -132,6 +132,11 @@ void Results::DrawTask(const std::string& task) {
   for (const exp::GroupSummary& g : summary_.groups)
     if (g.task == task) groups.push_back(&g);
   ImGui::TextUnformatted("First generation with a Type 2 / Type 3 champion (min / mean / max over seeds)");
+  if (!groups.empty()) {
+    bool same = true;
+    for (const exp::GroupSummary* g : groups) same = same && g->classifyEvery == groups.front()->classifyEvery;
+    ImGui::TextDisabled("champions classified %s", exp::ClassificationInterval(same ? groups.front()->classifyEvery : -1).c_str());
+  }
   if (ImGui::BeginTable("##behaviour", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
     for (const char* h : {"method", "runs", "Type 2", "Type 3"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();

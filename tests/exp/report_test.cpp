@@ -244,6 +244,7 @@ TEST_CASE("report: experiment.json gives task, method, seed and generations", "[
   CHECK(info.method == "adf");
   CHECK(info.seed == 42);
   CHECK(info.generations == 100);
+  CHECK(info.classifyEvery == 10);  // the default when the file does not say
   REQUIRE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "custom", "seed": 1,
       "method": {"name": "tree"}, "task": {"behaviour": "none"}, "evolution": {"generations": 3}})",
                        &info, &ds));
@@ -253,6 +254,35 @@ TEST_CASE("report: experiment.json gives task, method, seed and generations", "[
       "task": {"behaviour": "wall"}, "evolution": {}})",
                            &info, &ds));
   CHECK(ds.back().path == "/evolution/generations");
+  REQUIRE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "x", "seed": 1, "method": {"name": "tree"},
+      "task": {"behaviour": "wall"}, "evolution": {"generations": 5, "classify_every": 1}})",
+                       &info, &ds));
+  CHECK(info.classifyEvery == 1);
+  CHECK_FALSE(ParseRunInfo(R"({"kgp": "experiment/1", "name": "x", "seed": 1, "method": {"name": "tree"},
+      "task": {"behaviour": "wall"}, "evolution": {"generations": 5, "classify_every": -2}})",
+                           &info, &ds));
+  CHECK(ds.back().path == "/evolution/classify_every");
+}
+
+TEST_CASE("report: the page says how often champions were classified", "[exp][report]") {
+  ReportRun a = Run("obstacle", "tree", 1, Csv({1, 2}, {3, 4}, {2, 3}));
+  ReportRun b = Run("obstacle", "tree", 2, Csv({1, 2}, {3, 4}, {2, 3}));
+  a.info.classifyEvery = b.info.classifyEvery = 1;
+  Report same = BuildReport({a, b}, {});
+  CHECK(same.groups[0].classifyEvery == 1);
+  CHECK(ReportHtml(same, "").find("Champions were classified after every generation") != std::string::npos);
+  b.info.classifyEvery = 10;
+  Report mixed = BuildReport({a, b}, {});
+  CHECK(mixed.groups[0].classifyEvery == -1);
+  CHECK(ReportHtml(mixed, "").find("classified at differing intervals") != std::string::npos);
+  CHECK(ClassificationInterval(10) == "after every 10 generations");
+  CHECK(ClassificationInterval(0) == "never");
+  // summary.json carries it, and reads it back.
+  Report back;
+  std::string version;
+  base::Diagnostics ds;
+  REQUIRE(ParseReportSummary(base::DumpJson(ReportSummaryJson(same, "")), &back, &version, &ds));
+  CHECK(back.groups[0].classifyEvery == 1);
 }
 
 TEST_CASE("report: the page has every section and the same bytes on a second render", "[exp][report]") {
