@@ -98,6 +98,7 @@ struct Columns {
   int generation = -1, behaviour = -1;
   std::array<int, kMetricCount> metric;
   std::size_t count = 0;
+  std::vector<std::string> others;  // every name but generation's, in file order
 };
 
 bool ParseHeader(std::string_view line, Columns* c, base::Diagnostics* errors) {
@@ -112,6 +113,7 @@ bool ParseHeader(std::string_view line, Columns* c, base::Diagnostics* errors) {
       return false;
     }
     if (name == "generation") c->generation = static_cast<int>(i);
+    else c->others.emplace_back(name);
     if (name == "behaviour") c->behaviour = static_cast<int>(i);
     for (int m = 0; m < kMetricCount; ++m)
       if (name == kMetricColumns[m].column) c->metric[m] = static_cast<int>(i);
@@ -183,9 +185,7 @@ bool ParseStatsCsv(std::string_view text, RunStats* out, base::Diagnostics* erro
   if (!ParseHeader(lines[0], &columns, errors)) return false;
   RunStats stats;
   stats.hasBehaviour = columns.behaviour >= 0;
-  std::vector<Field> header = SplitCsvLine(lines[0]);
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (static_cast<int>(i) != columns.generation) stats.columnNames.emplace_back(header[i].text);
+  stats.columnNames = columns.others;
   stats.columns.resize(stats.columnNames.size());
   for (std::size_t li = 1; li < lines.size(); ++li) {
     StatsRow row;
@@ -281,6 +281,13 @@ const char* ScoreLabel(Score s) { return kScoreLabels[static_cast<int>(s)]; }
 Rating PaperRating(const std::string& method, Score s) {
   int rank = MethodRank(method);
   return rank < 5 ? kPaperTable[rank][static_cast<int>(s)] : Rating::kUnknown;
+}
+
+int CommonClassifyEvery(const std::vector<const GroupSummary*>& groups) {
+  if (groups.empty()) return -1;
+  for (const GroupSummary* g : groups)
+    if (g->classifyEvery != groups.front()->classifyEvery) return -1;
+  return groups.front()->classifyEvery;
 }
 
 std::string ClassificationInterval(int classifyEvery) {
@@ -876,11 +883,12 @@ std::string FinalTable(const std::vector<const GroupSummary*>& groups) {
 
 // How often the task's champions were classified, which bounds how exactly a first generation is known.
 std::string ClassificationNote(const std::vector<const GroupSummary*>& groups) {
-  bool same = true;
-  for (const GroupSummary* g : groups) same = same && g->classifyEvery == groups.front()->classifyEvery;
+  const int every = CommonClassifyEvery(groups);
+  bool perMethod = false;  // the methods' runs were classified at different intervals
+  for (const GroupSummary* g : groups) perMethod = perMethod || g->classifyEvery != every;
   std::string when;
-  if (same) {
-    when = ClassificationInterval(groups.front()->classifyEvery);
+  if (!perMethod) {
+    when = ClassificationInterval(every);
   } else {
     for (const GroupSummary* g : groups)
       when += (when.empty() ? "" : "; ") + MethodTitle(g->method) + " " + ClassificationInterval(g->classifyEvery);

@@ -118,9 +118,6 @@ const char* MetricLabel(Metric m);
 /// A score's summary key ("size_stability") and label ("size stability").
 const char* ScoreKey(Score s);
 const char* ScoreLabel(Score s);
-/// GroupSummary::classifyEvery in words: "after every generation", "after every 10
-/// generations", "never" (0) or "at differing intervals" (-1).
-std::string ClassificationInterval(int classifyEvery);
 /// The paper's Table 3.3 rating of tree, linear, adf, ma or arl (kUnknown for other methods).
 Rating PaperRating(const std::string& method, Score s);
 
@@ -144,6 +141,12 @@ struct GroupSummary {
   std::array<double, kMetricCount> finalMean{}, finalSd{};  ///< over the runs' last rows
   std::array<RatedScore, kScoreCount> scores;
 };
+
+/// GroupSummary::classifyEvery in words: "after every generation", "after every 10
+/// generations", "never" (0) or "at differing intervals" (-1).
+std::string ClassificationInterval(int classifyEvery);
+/// The groups' common classifyEvery, or -1 when they differ (or there are none).
+int CommonClassifyEvery(const std::vector<const GroupSummary*>& groups);
 
 /// Table 3.3 over all tasks: the median over tasks of a method's ratios, rated by the same rule.
 struct OverallRow {
@@ -195,6 +198,8 @@ base::Json ReportSummaryJson(const Report& report, std::string_view version);
 /// counts; `runs` lists each group's seeds without folders. `version` gets the writer's
 /// version ("" if none). False with errors by JSON path; `out` is then unchanged.
 bool ParseReportSummary(std::string_view json, Report* out, std::string* version, base::Diagnostics* errors);
+/// The same from an already parsed document.
+bool ReadReportSummary(const base::Json& doc, Report* out, std::string* version, base::Diagnostics* errors);
 
 }  // namespace kgp::exp
 

@@ -252,7 +252,10 @@ void AddInOrder(std::vector<std::string>* list, const std::string& name) {
 
 bool ParseReportSummary(std::string_view json, Report* out, std::string* version, base::Diagnostics* errors) {
   base::Json doc;
-  if (!base::ParseJson(json, &doc, errors)) return false;
+  return base::ParseJson(json, &doc, errors) && ReadReportSummary(doc, out, version, errors);
+}
+
+bool ReadReportSummary(const base::Json& doc, Report* out, std::string* version, base::Diagnostics* errors) {
   SummaryReader r(errors);
   std::string kind;
   if (!r.String(doc, "", "kgp", &kind)) return false;

@@ -66,10 +66,12 @@ bool App::LoadPreset(const std::string& name) {
 }
 
 bool App::OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
-  if (SniffResults(text) == ResultsKind::kNone) return LoadExperimentText(text, file, errors);
+  base::Json parsed;
+  const ResultsKind kind = SniffResults(text, &parsed);
+  if (kind == ResultsKind::kNone) return LoadExperimentText(text, file, errors);
   auto results = std::make_unique<Results>();
   base::Diagnostics ds;
-  if (!results->Load(text, file, &ds)) {
+  if (!results->Load(kind, text, parsed, file, &ds)) {
     errors->insert(errors->end(), ds.begin(), ds.end());
     Notify(base::FormatDiagnostic(file, ds.front()), true);
     return false;

@@ -62,12 +62,13 @@ base::Json OccurrenceJson(const exp::FirstOccurrence& o) {
 
 }  // namespace
 
-ResultsKind SniffResults(std::string_view text) {
+ResultsKind SniffResults(std::string_view text, base::Json* parsed) {
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos) return ResultsKind::kNone;
   if (text[first] != '{') return HasField(FirstLine(text.substr(first)), "generation") ? ResultsKind::kRunStats
                                                                                      : ResultsKind::kNone;
-  base::Json doc;
+  base::Json local;
+  base::Json& doc = parsed ? *parsed : local;
   base::Diagnostics ignored;
   if (!base::ParseJson(text, &doc, &ignored) || !doc.is_object()) return ResultsKind::kNone;
   auto kind = doc.find("kgp");
@@ -75,7 +76,13 @@ ResultsKind SniffResults(std::string_view text) {
 }
 
 bool Results::Load(std::string_view text, const std::string& file, base::Diagnostics* errors) {
-  const ResultsKind kind = SniffResults(text);
+  base::Json parsed;
+  const ResultsKind kind = SniffResults(text, &parsed);
+  return Load(kind, text, parsed, file, errors);
+}
+
+bool Results::Load(ResultsKind kind, std::string_view text, const base::Json& parsed, const std::string& file,
+                   base::Diagnostics* errors) {
   if (kind == ResultsKind::kNone) {
     errors->push_back(base::TextError(1, 1, "neither a stats.csv nor a report's summary.json"));
     return false;
@@ -87,7 +94,7 @@ bool Results::Load(std::string_view text, const std::string& file, base::Diagnos
   } else {
     exp::Report report;
     std::string version;
-    if (!exp::ParseReportSummary(text, &report, &version, errors)) return false;
+    if (!exp::ReadReportSummary(parsed, &report, &version, errors)) return false;
     summary_ = std::move(report);
     version_ = std::move(version);
   }
@@ -132,11 +139,9 @@ void Results::DrawTask(const std::string& task) {
   for (const exp::GroupSummary& g : summary_.groups)
     if (g.task == task) groups.push_back(&g);
   ImGui::TextUnformatted("First generation with a Type 2 / Type 3 champion (min / mean / max over seeds)");
-  if (!groups.empty()) {
-    bool same = true;
-    for (const exp::GroupSummary* g : groups) same = same && g->classifyEvery == groups.front()->classifyEvery;
-    ImGui::TextDisabled("champions classified %s", exp::ClassificationInterval(same ? groups.front()->classifyEvery : -1).c_str());
-  }
+  if (!groups.empty())
+    ImGui::TextDisabled("champions classified %s",
+                        exp::ClassificationInterval(exp::CommonClassifyEvery(groups)).c_str());
   if (ImGui::BeginTable("##behaviour", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
     for (const char* h : {"method", "runs", "Type 2", "Type 3"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/base/diagnostic.h"
+#include "core/base/json.h"
 #include "core/exp/report.h"
 #include "core/viewer/stats_columns.h"
 
@@ -22,14 +23,17 @@ enum class ResultsKind { kNone, kRunStats, kSummary };
 
 /// What `text` holds, judged by its content: a summary.json (`"kgp": "report/1"`), a
 /// stats.csv (a header line with a `generation` column), or neither (kNone: an experiment,
-/// or something else).
-ResultsKind SniffResults(std::string_view text);
+/// or something else). JSON text is parsed into `*parsed` when given, for Load to reuse.
+ResultsKind SniffResults(std::string_view text, base::Json* parsed = nullptr);
 
 class Results {
  public:
   /// Reads a stats.csv or a summary.json; false with located errors, the loaded results
   /// then unchanged.
   bool Load(std::string_view text, const std::string& file, base::Diagnostics* errors);
+  /// The same for text SniffResults has already judged (`parsed`: its JSON, for a summary).
+  bool Load(ResultsKind kind, std::string_view text, const base::Json& parsed, const std::string& file,
+            base::Diagnostics* errors);
   ResultsKind Kind() const { return kind_; }
   const std::string& File() const { return file_; }
 

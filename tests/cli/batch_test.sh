@@ -84,11 +84,8 @@ check "a folder of another experiment is a failure, not overwritten" $([ $rc = 1
 # --- an interrupted batch resumes to the same files
 long=(--set evolution.snapshot_every=1 --generations 40 --seeds 1 --quiet)
 "${kgp[@]}" batch assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/whole" >/dev/null 2>&1
-"${kgp[@]}" batch assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/killed" >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 600); do [ -e "$tmp/killed/wall_tree/seed-0/snapshots/gen-000003.json" ] && break; sleep 0.02; done
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
+kill_once_written "$tmp/killed/wall_tree/seed-0/snapshots/gen-000003.json" \
+  batch assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/killed"
 run batch assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/killed"
 check "an interrupted batch resumes (exit 0)" $([ $rc = 0 ]; ok $?)
 check "an interrupted batch ends byte-identical" $(diff -r "$tmp/whole" "$tmp/killed" >/dev/null; ok $?)

@@ -82,11 +82,7 @@ check "the resolved experiment re-runs to the same statistics" $(cmp -s "$tmp/ru
 
 long=(--set evolution.snapshot_every=1 --generations 40 --quiet)
 "${kgp[@]}" run assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/whole" >/dev/null 2>&1
-"${kgp[@]}" run assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/killed" >/dev/null 2>&1 &
-pid=$!
-for _ in $(seq 1 600); do [ -e "$tmp/killed/snapshots/gen-000003.json" ] && break; sleep 0.02; done
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
+kill_once_written "$tmp/killed/snapshots/gen-000003.json" run assets/experiments/wall_tree.json "${long[@]}" --out "$tmp/killed"
 run run --resume "$tmp/killed" --quiet
 check "resume after a kill exits 0" $([ $rc = 0 ] && echo 0 || echo 1)
 check "resume after a kill gives byte-identical outputs" $(diff -r "$tmp/whole" "$tmp/killed" >/dev/null && echo 0 || echo 1)
