@@ -9,7 +9,7 @@ target_link_libraries(kgp_base PUBLIC kgp_header_deps)
 target_compile_options(kgp_base PRIVATE ${KGP_WARNINGS})
 
 # One folder per module; each adds its sources with a glob so modules can grow independently.
-file(GLOB KGP_CORE_SOURCES CONFIGURE_DEPENDS sim/*.cpp expr/*.cpp gp/*.cpp exp/*.cpp)
+file(GLOB KGP_CORE_SOURCES CONFIGURE_DEPENDS sim/*.cpp fitness/*.cpp gp/*.cpp exp/*.cpp)
 add_library(kgp_core STATIC ${KGP_CORE_SOURCES})
 target_link_libraries(kgp_core PUBLIC kgp_base box2d)
 target_compile_options(kgp_core PRIVATE ${KGP_WARNINGS})

@@ -1,6 +1,6 @@
 #include "core/exp/controller_file.h"
 
-#include "core/gp/evolution.h"
+#include "core/exp/evolution.h"
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
@@ -13,7 +13,7 @@ class ProgramController final : public sim::Controller {
       : method_(std::move(method)), divisor_(divisor), maxCommand_(maxCommand), name_(std::move(name)) {}
 
   sim::MotorCommand Step(const sim::SensorReadings& s) override {
-    return gp::ScaleOutputs(method_->Run(0, gp::ProgramInputsFor(s)), divisor_, maxCommand_);
+    return exp::ScaleOutputs(method_->Run(0, exp::ProgramInputsFor(s)), divisor_, maxCommand_);
   }
 
   std::string Name() const override { return name_; }

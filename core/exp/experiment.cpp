@@ -1,6 +1,6 @@
 #include "core/exp/experiment.h"
 
-#include "core/expr/fitness.h"
+#include "core/fitness/fitness.h"
 #include "core/sim/world_file.h"
 
 namespace kgp::exp {
@@ -11,8 +11,8 @@ using base::Diagnostics;
 using base::Json;
 using base::ObjectReader;
 
-gp::StandardCase MakeCase(std::initializer_list<std::pair<int, int>> ir) {
-  gp::StandardCase c;
+exp::StandardCase MakeCase(std::initializer_list<std::pair<int, int>> ir) {
+  exp::StandardCase c;
   for (int i = 0; i < 8; ++i) c.sensors.l[i] = 500;
   for (auto [sensor, value] : ir) c.sensors.s[sensor] = value;
   return c;
@@ -53,7 +53,7 @@ bool ReadSensorArray(const Json& j, std::int32_t* out, int lo, int hi) {
   return true;
 }
 
-void ReadCases(ObjectReader& r, std::vector<gp::StandardCase>* cases) {
+void ReadCases(ObjectReader& r, std::vector<exp::StandardCase>* cases) {
   const Json* list = r.Get("cases");
   if (!list) return;
   if (!list->is_array() || list->empty()) {
@@ -63,7 +63,7 @@ void ReadCases(ObjectReader& r, std::vector<gp::StandardCase>* cases) {
   cases->clear();
   for (std::size_t i = 0; i < list->size(); ++i) {
     const Json& c = (*list)[i];
-    gp::StandardCase sc = MakeCase({});
+    exp::StandardCase sc = MakeCase({});
     ObjectReader cr(c, base::JoinPath(r.PathOf("cases"), i), r.Errors(), r.Unknown());
     if (!cr.Ok()) continue;
     const Json* s = cr.Get("s");
@@ -111,7 +111,7 @@ void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, D
                    base::UnknownKeys unknown) {
   ObjectReader r(j, path, errors, unknown);
   if (!r.Ok()) return;
-  gp::EvolutionParams& e = def->evolution;
+  exp::EvolutionParams& e = def->evolution;
   r.Int("population", &e.population, 4, 100000);
   r.Int("tournament", &e.tournament, 4, 100000);
   r.Int("steps_per_eval", &e.stepsPerEval, 1, 100000);
@@ -166,7 +166,7 @@ bool SetPath(Json* root, std::string_view key, Json value) {
 
 }  // namespace
 
-std::vector<gp::StandardCase> DefaultStandardCases() {
+std::vector<exp::StandardCase> DefaultStandardCases() {
   return {MakeCase({}), MakeCase({{0, 600}, {1, 900}, {2, 500}}), MakeCase({{5, 600}, {4, 900}, {3, 500}})};
 }
 
@@ -245,7 +245,7 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
   Json params = Json::object();
   for (const auto& [name, value] : def.task.params) params[name] = value;
   Json cases = Json::array();
-  for (const gp::StandardCase& c : def.task.cases) {
+  for (const exp::StandardCase& c : def.task.cases) {
     Json s = Json::array(), l = Json::array();
     for (int i = 0; i < 8; ++i) {
       s.push_back(c.sensors.s[i]);
@@ -255,7 +255,7 @@ Json ResolvedExperimentJson(const ExperimentDef& def) {
   }
   Json method = def.methodParams;
   method["name"] = def.method;
-  const gp::EvolutionParams& e = def.evolution;
+  const exp::EvolutionParams& e = def.evolution;
   return {{"kgp", kExperimentKind},
           {"name", def.name},
           {"world", sim::WorldToJson(def.world)},

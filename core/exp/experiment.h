@@ -19,7 +19,7 @@
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
 #include "core/exp/behaviour.h"
-#include "core/gp/evolution.h"
+#include "core/exp/evolution.h"
 #include "core/sim/world_def.h"
 
 namespace kgp::exp {
@@ -33,7 +33,7 @@ struct TaskDef {
   std::string fitnessFile;                 ///< where the script came from ("" if inline)
   std::string source;                      ///< the script text
   std::map<std::string, double> params;    ///< overrides of the script's params
-  std::vector<gp::StandardCase> cases;     ///< standardised-fitness inputs (entropy)
+  std::vector<exp::StandardCase> cases;     ///< standardised-fitness inputs (entropy)
   TaskKind behaviour = TaskKind::kNone;    ///< which behaviour types apply (docs/behaviour.md)
 };
 
@@ -44,7 +44,7 @@ struct ExperimentDef {
   TaskDef task;
   std::string method = "tree";
   base::Json methodParams = base::Json::object();  ///< the method's own keys, as written
-  gp::EvolutionParams evolution;
+  exp::EvolutionParams evolution;
   int generations = 100;
   int snapshotEvery = 10;           ///< population snapshot every K generations (0: none)
   int classifyEvery = 10;           ///< classify the champion's behaviour every K generations (0: never)
@@ -54,7 +54,7 @@ struct ExperimentDef {
 
 /// The default standard cases: free space, an obstacle on the left, one on the right (IR),
 /// in the dark.
-std::vector<gp::StandardCase> DefaultStandardCases();
+std::vector<exp::StandardCase> DefaultStandardCases();
 
 /// Applies one `key.path=value` override to an experiment's JSON (before validation). The
 /// value is read as JSON when it parses (numbers, true/false, arrays), else as a string.

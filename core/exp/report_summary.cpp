@@ -3,15 +3,16 @@
 #include <cmath>
 #include <limits>
 
+#include "core/base/number_text.h"
 #include "core/exp/report.h"
-#include "core/expr/fitness.h"
+#include "core/fitness/fitness.h"
 
 namespace kgp::exp {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string CsvNum(double v) { return std::isfinite(v) ? expr::FormatNumber(v) : std::isinf(v) ? "inf" : ""; }
+std::string CsvNum(double v) { return std::isfinite(v) ? base::FormatNumber(v) : std::isinf(v) ? "inf" : ""; }
 base::Json JsonNum(double v) { return std::isfinite(v) ? base::Json(v) : base::Json(nullptr); }
 
 base::Json OccurrenceJson(const FirstOccurrence& o) {

@@ -7,7 +7,7 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
   std::unique_ptr<Run> run(new Run());
   run->def_ = def;
   base::Diagnostics scriptErrors;
-  if (!expr::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
+  if (!fitness::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
     for (base::Diagnostic& d : scriptErrors) {
       d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
       errors->push_back(d);
@@ -23,7 +23,7 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
     run->others_.push_back(MakeOtherController(def.others));
     others.push_back(run->others_.back().get());
   }
-  run->evolution_ = std::make_unique<gp::Evolution>(def.evolution, run->method_.get(), run->world_.get(),
+  run->evolution_ = std::make_unique<exp::Evolution>(def.evolution, run->method_.get(), run->world_.get(),
                                                     &run->fitness_, def.task.cases, others, def.seed);
   return run;
 }
@@ -33,13 +33,13 @@ void Run::Start() {
   history_.clear();
 }
 
-const gp::Stats& Run::RunGeneration() {
+const exp::Stats& Run::RunGeneration() {
   history_.push_back(evolution_->RunGeneration());
   RecordBehaviour(&history_.back());
   return history_.back();
 }
 
-void Run::RecordBehaviour(gp::Stats* stats) const {
+void Run::RecordBehaviour(exp::Stats* stats) const {
   if (def_.task.behaviour == TaskKind::kNone || def_.classifyEvery <= 0) return;
   if ((stats->generation + 1) % def_.classifyEvery != 0) return;
   ChampionBehaviour behaviour;
@@ -49,7 +49,7 @@ void Run::RecordBehaviour(gp::Stats* stats) const {
 }
 
 bool Run::RunSteps(int maxSteps, int* stepsTaken) {
-  gp::Stats stats;
+  exp::Stats stats;
   if (!evolution_->RunSteps(maxSteps, &stats, stepsTaken)) return false;
   RecordBehaviour(&stats);
   history_.push_back(std::move(stats));
@@ -61,8 +61,8 @@ double Run::GenerationProgress() const {
 }
 
 bool Run::SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics) {
-  expr::Program program;
-  if (!expr::Compile(source, def_.task.params, &program, diagnostics)) return false;
+  fitness::Program program;
+  if (!fitness::Compile(source, def_.task.params, &program, diagnostics)) return false;
   fitness_ = std::move(program);  // the evolution keeps pointing at fitness_
   def_.task.source = source;
   def_.task.fitnessFile.clear();
@@ -70,14 +70,14 @@ bool Run::SetFitnessSource(const std::string& source, base::Diagnostics* diagnos
 }
 
 std::string Run::StatsCsv() const {
-  std::string csv = gp::StatsCsvHeader();
-  for (const gp::Stats& s : history_) csv += gp::StatsCsvRow(s);
+  std::string csv = exp::StatsCsvHeader();
+  for (const exp::Stats& s : history_) csv += exp::StatsCsvRow(s);
   return csv;
 }
 
 base::Json Run::StatsJson() const {
   base::Json rows = base::Json::array();
-  for (const gp::Stats& s : history_) rows.push_back(gp::StatsToJson(s));
+  for (const exp::Stats& s : history_) rows.push_back(exp::StatsToJson(s));
   return {{"kgp", "stats/1"}, {"experiment", def_.name}, {"method", def_.method}, {"rows", rows}};
 }
 
@@ -97,7 +97,7 @@ base::Json Run::BestController() const {
 
 base::Json Run::Snapshot() const {
   base::Json history = base::Json::array();
-  for (const gp::Stats& s : history_) history.push_back(gp::StatsToJson(s));
+  for (const exp::Stats& s : history_) history.push_back(exp::StatsToJson(s));
   return {{"kgp", kSnapshotKind}, {"generation", Generation()}, {"evolution", evolution_->SaveState()},
           {"history", history}};
 }
@@ -113,10 +113,10 @@ bool Run::Resume(const base::Json& snapshot, base::Diagnostics* errors) {
   auto evolution = snapshot.find("evolution");
   if (history == snapshot.end() || !history->is_array()) return fail("/history", "expected an array");
   if (evolution == snapshot.end()) return fail("/evolution", "missing");
-  std::vector<gp::Stats> rows;
+  std::vector<exp::Stats> rows;
   for (std::size_t i = 0; i < history->size(); ++i) {
-    gp::Stats s;
-    if (!gp::StatsFromJson((*history)[i], &s)) return fail(base::JoinPath("/history", i), "malformed statistics row");
+    exp::Stats s;
+    if (!exp::StatsFromJson((*history)[i], &s)) return fail(base::JoinPath("/history", i), "malformed statistics row");
     rows.push_back(std::move(s));
   }
   evolution_->Initialize();  // the population's shape; Load replaces it

@@ -21,10 +21,10 @@
 #include "core/base/json.h"
 #include "core/exp/controller_file.h"
 #include "core/exp/experiment.h"
-#include "core/expr/fitness.h"
-#include "core/gp/evolution.h"
+#include "core/fitness/fitness.h"
+#include "core/exp/evolution.h"
 #include "core/gp/method.h"
-#include "core/gp/stats.h"
+#include "core/exp/stats.h"
 #include "core/sim/world.h"
 
 namespace kgp::exp {
@@ -39,7 +39,7 @@ class Run {
   /// Starts with a random population (or call Resume instead).
   void Start();
   /// Runs the next generation and records its statistics.
-  const gp::Stats& RunGeneration();
+  const exp::Stats& RunGeneration();
   /// Advances by at most `maxSteps` control steps (>= 1), stopping early at the end of a
   /// generation; true when a generation finished (its row is then History().back()).
   /// `stepsTaken` (may be null) receives the control steps made.
@@ -54,8 +54,8 @@ class Run {
   int Generation() const { return evolution_->Generation(); }
 
   const ExperimentDef& Experiment() const { return def_; }
-  const std::vector<gp::Stats>& History() const { return history_; }
-  const expr::NonFiniteReport& NonFinite() const { return evolution_->NonFinite(); }
+  const std::vector<exp::Stats>& History() const { return history_; }
+  const fitness::NonFiniteReport& NonFinite() const { return evolution_->NonFinite(); }
   sim::World& World() { return *world_; }
   gp::Method& Method() { return *method_; }
 
@@ -76,15 +76,15 @@ class Run {
   Run() = default;
   /// Classifies the generation's champion after every classify_every generations (so a run's
   /// statistics do not depend on how many generations it was asked for).
-  void RecordBehaviour(gp::Stats* stats) const;
+  void RecordBehaviour(exp::Stats* stats) const;
 
   ExperimentDef def_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<gp::Method> method_;
-  expr::Program fitness_;
+  fitness::Program fitness_;
   std::vector<std::unique_ptr<sim::Controller>> others_;
-  std::unique_ptr<gp::Evolution> evolution_;
-  std::vector<gp::Stats> history_;
+  std::unique_ptr<exp::Evolution> evolution_;
+  std::vector<exp::Stats> history_;
 };
 
 }  // namespace kgp::exp

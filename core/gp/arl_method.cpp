@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "core/base/assert.h"
-#include "core/gp/method_json.h"
-#include "core/gp/population_io.h"
+#include "core/gp/detail/method_json.h"
+#include "core/gp/detail/population_io.h"
 #include "core/gp/tree_calls.h"
 #include "core/gp/tree_text.h"
 

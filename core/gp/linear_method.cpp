@@ -2,8 +2,8 @@
 
 #include "core/base/assert.h"
 #include "core/gp/linear_text.h"
-#include "core/gp/method_json.h"
-#include "core/gp/population_io.h"
+#include "core/gp/detail/method_json.h"
+#include "core/gp/detail/population_io.h"
 
 namespace kgp::gp {
 namespace {

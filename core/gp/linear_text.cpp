@@ -1,6 +1,6 @@
 #include "core/gp/linear_text.h"
 
-#include "core/gp/text_scanner.h"
+#include "core/gp/detail/text_scanner.h"
 
 namespace kgp::gp {
 namespace {

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "core/base/assert.h"
-#include "core/gp/method_json.h"
-#include "core/gp/population_io.h"
+#include "core/gp/detail/method_json.h"
+#include "core/gp/detail/population_io.h"
 #include "core/gp/tree_calls.h"
 #include "core/gp/tree_ops.h"
 #include "core/gp/tree_text.h"

@@ -1,4 +1,4 @@
-#include "core/gp/method_json.h"
+#include "core/gp/detail/method_json.h"
 
 namespace kgp::gp {
 

@@ -1,6 +1,6 @@
-#include "core/gp/population_io.h"
+#include "core/gp/detail/population_io.h"
 
-#include "core/gp/method_json.h"
+#include "core/gp/detail/method_json.h"
 
 namespace kgp::gp {
 namespace {

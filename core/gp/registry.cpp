@@ -4,7 +4,7 @@
 #include "core/gp/arl_method.h"
 #include "core/gp/linear_method.h"
 #include "core/gp/ma_method.h"
-#include "core/gp/text_scanner.h"
+#include "core/gp/detail/text_scanner.h"
 #include "core/gp/tree_method.h"
 
 namespace kgp::gp {

@@ -1,4 +1,4 @@
-#include "core/gp/text_scanner.h"
+#include "core/gp/detail/text_scanner.h"
 
 #include "core/base/names.h"
 

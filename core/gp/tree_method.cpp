@@ -1,8 +1,8 @@
 #include "core/gp/tree_method.h"
 
 #include "core/base/assert.h"
-#include "core/gp/method_json.h"
-#include "core/gp/population_io.h"
+#include "core/gp/detail/method_json.h"
+#include "core/gp/detail/population_io.h"
 #include "core/gp/tree_text.h"
 
 namespace kgp::gp {

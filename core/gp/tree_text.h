@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/base/diagnostic.h"
-#include "core/gp/text_scanner.h"
+#include "core/gp/detail/text_scanner.h"
 #include "core/gp/tree.h"
 
 namespace kgp::gp {

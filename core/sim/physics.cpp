@@ -1,4 +1,4 @@
-#include "core/sim/physics.h"
+#include "core/sim/detail/physics.h"
 
 #include <box2d/box2d.h>
 

@@ -7,8 +7,8 @@
 #include "core/base/assert.h"
 #include "core/base/det_math.h"
 #include "core/base/hash.h"
-#include "core/sim/physics.h"
-#include "core/sim/world_impl.h"
+#include "core/sim/detail/physics.h"
+#include "core/sim/detail/world_impl.h"
 
 namespace kgp::sim {
 namespace {

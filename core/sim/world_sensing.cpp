@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "core/base/det_math.h"
-#include "core/sim/world_impl.h"
+#include "core/sim/detail/world_impl.h"
 
 namespace kgp::sim {
 namespace {

@@ -2,9 +2,9 @@
 #include <algorithm>
 
 #include "core/base/det_math.h"
-#include "core/sim/physics.h"
+#include "core/sim/detail/physics.h"
 #include "core/sim/world.h"
-#include "core/sim/world_impl.h"
+#include "core/sim/detail/world_impl.h"
 
 namespace kgp::sim {
 namespace {

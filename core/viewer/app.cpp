@@ -197,7 +197,7 @@ AppState App::State() const {
   const exp::Run& run = main_->Run();
   s.generation = run.Generation();
   if (!run.History().empty()) {
-    const gp::Stats& last = run.History().back();
+    const exp::Stats& last = run.History().back();
     s.bestFitness = last.bestFitness;
     s.avgFitness = last.avgFitness;
     s.entropy = last.entropy;

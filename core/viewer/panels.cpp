@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/base/diagnostic.h"
-#include "core/expr/fitness.h"
+#include "core/fitness/fitness.h"
 #include "core/gp/registry.h"
 #include "core/viewer/detail/panels.h"
 #include "core/viewer/plot.h"
@@ -273,9 +273,9 @@ void DrawFitnessEditor(App& app, App::Impl& m) {
   const float diagH = ImGui::GetTextLineHeightWithSpacing() * (2.5f + std::min<std::size_t>(4, m.fitnessDiagnostics.size()));
   if (ImGui::InputTextMultiline("##script", &m.fitnessText, ImVec2(-1, std::max(60.0f, ImGui::GetContentRegionAvail().y - diagH)),
                                 ImGuiInputTextFlags_AllowTabInput)) {
-    expr::Program probe;
+    fitness::Program probe;
     m.fitnessDiagnostics.clear();
-    m.fitnessCompiles = expr::Compile(m.fitnessText, app.Main().Document().task.params, &probe, &m.fitnessDiagnostics);
+    m.fitnessCompiles = fitness::Compile(m.fitnessText, app.Main().Document().task.params, &probe, &m.fitnessDiagnostics);
   }
   const bool modified = m.fitnessText != m.appliedFitness;
   ImGui::BeginDisabled(!modified || !m.fitnessCompiles);
@@ -424,7 +424,7 @@ void DrawProgram(App& app, App::Impl& m) {
     ImGui::TextDisabled("The best program appears after the first generation.");
     return ImGui::End();
   }
-  const gp::Stats& last = run.History().back();
+  const exp::Stats& last = run.History().back();
   ImGui::Text("Champion of generation %d (%s)", last.generation, run.Experiment().method.c_str());
   HelpMarker("The individual with the best mean fitness over its own evaluations, with the functions, "
              "modules or ADFs it uses.");

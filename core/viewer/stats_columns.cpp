@@ -7,33 +7,33 @@ namespace kgp::viewer {
 const std::vector<StatsColumn>& StatsColumns() {
   static const std::vector<StatsColumn> kColumns = {
       {"best_fitness", "best", "The best fitness among this generation's evaluations (higher is better).",
-       [](const gp::Stats& s) { return s.bestFitness; }},
+       [](const exp::Stats& s) { return s.bestFitness; }},
       {"avg_fitness", "average", "The mean fitness of this generation's evaluations.",
-       [](const gp::Stats& s) { return s.avgFitness; }},
+       [](const exp::Stats& s) { return s.avgFitness; }},
       {"collisions", "collisions", "Control steps of the generation in which the robot touched something.",
-       [](const gp::Stats& s) { return static_cast<double>(s.collisions); }},
+       [](const exp::Stats& s) { return static_cast<double>(s.collisions); }},
       {"avg_size", "size", "Mean program size: tree nodes or linear instructions, a call counting as one.",
-       [](const gp::Stats& s) { return s.avgSize; }},
+       [](const exp::Stats& s) { return s.avgSize; }},
       {"avg_sc", "SC", "Structural complexity: size plus the sizes of the distinct functions a program uses.",
-       [](const gp::Stats& s) { return s.avgSc; }},
+       [](const exp::Stats& s) { return s.avgSc; }},
       {"avg_ec", "EC", "Evaluational complexity: size with every call expanded, about the work per step.",
-       [](const gp::Stats& s) { return s.avgEc; }},
+       [](const exp::Stats& s) { return s.avgEc; }},
       {"entropy", "entropy", "Diversity of standardised fitness over 20 bins (0 = all alike, ln 20 = 3 at most).",
-       [](const gp::Stats& s) { return s.entropy; }},
+       [](const exp::Stats& s) { return s.entropy; }},
       {"adf_count", "ADFs", "ADF branches per individual (ADF method).",
-       [](const gp::Stats& s) { return s.method.adfCount; }},
+       [](const exp::Stats& s) { return s.method.adfCount; }},
       {"modules", "modules", "Modules per individual (Module Acquisition).",
-       [](const gp::Stats& s) { return s.method.modulesPerIndividual; }},
+       [](const exp::Stats& s) { return s.method.modulesPerIndividual; }},
       {"function_set", "functions", "Functions in ARL's global function set.",
-       [](const gp::Stats& s) { return s.method.functionSetSize; }},
+       [](const exp::Stats& s) { return s.method.functionSetSize; }},
       {"epochs", "epochs", "ARL epochs begun so far (an epoch starts when entropy drops).",
-       [](const gp::Stats& s) { return s.method.epochs; }},
+       [](const exp::Stats& s) { return s.method.epochs; }},
       {"rescues", "rescues", "Times a stuck robot was relocated this generation.",
-       [](const gp::Stats& s) { return static_cast<double>(s.rescues); }},
+       [](const exp::Stats& s) { return static_cast<double>(s.rescues); }},
       {"nonfinite", "non-finite", "Fitness values that were NaN or infinite this generation.",
-       [](const gp::Stats& s) { return static_cast<double>(s.nonFinite); }},
+       [](const exp::Stats& s) { return static_cast<double>(s.nonFinite); }},
       {"behaviour", "behaviour", "The champion's behaviour type on the test worlds (1 blind, 2 crude, 3 the task done well), every few generations.",
-       [](const gp::Stats& s) { return static_cast<double>(s.behaviour); }},
+       [](const exp::Stats& s) { return static_cast<double>(s.behaviour); }},
   };
   return kColumns;
 }
@@ -45,7 +45,7 @@ int StatsColumnIndex(const char* name) {
   return -1;
 }
 
-void StatsSeries::Sync(const std::vector<gp::Stats>& history) {
+void StatsSeries::Sync(const std::vector<exp::Stats>& history) {
   const std::vector<StatsColumn>& c = StatsColumns();
   if (columns_.size() != c.size() || history.size() < rows_) {
     columns_.assign(c.size(), {});

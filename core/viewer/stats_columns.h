@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/gp/stats.h"
+#include "core/exp/stats.h"
 
 namespace kgp::viewer {
 
@@ -16,10 +16,10 @@ struct StatsColumn {
   const char* name;     ///< the stats.csv column
   const char* label;    ///< short legend text
   const char* tooltip;  ///< the concept in a sentence
-  double (*get)(const gp::Stats&);
+  double (*get)(const exp::Stats&);
 };
 
-/// ORDER: the columns of gp::StatsCsvHeader() after "generation".
+/// ORDER: the columns of exp::StatsCsvHeader() after "generation".
 const std::vector<StatsColumn>& StatsColumns();
 /// Index of the column called `name`, or -1.
 int StatsColumnIndex(const char* name);
@@ -27,7 +27,7 @@ int StatsColumnIndex(const char* name);
 /// One series per column.
 class StatsSeries {
  public:
-  void Sync(const std::vector<gp::Stats>& history);
+  void Sync(const std::vector<exp::Stats>& history);
   /// Fills the series from columns read from a stats.csv (names[i] heads values[i]; every
   /// values[i] has `rows` entries). Columns the file lacks are zeros, so they count as unused.
   void Assign(const std::vector<std::string>& names, const std::vector<std::vector<double>>& values, std::size_t rows);

@@ -80,7 +80,7 @@ Outcome RunOne(Shared& s, const exp::BatchRun& r, int generations) {
     std::lock_guard<std::mutex> lock(s.mutex);
     s.generationsDone += run->Generation();
   }
-  int rc = EvolveInFolder("batch", run.get(), dir, [&](const gp::Stats&) {
+  int rc = EvolveInFolder("batch", run.get(), dir, [&](const exp::Stats&) {
     std::lock_guard<std::mutex> lock(s.mutex);
     ++s.generationsDone;
     ShowProgress(s);
@@ -138,7 +138,7 @@ bool CheckBatchExperiments(const std::vector<exp::BatchRun>& runs, std::vector<i
       } else if (!exp::Run::Create(def, &ds)) {
         PrintDiagnostics(runs[i].experimentFile, ds, text);
       } else {
-        const gp::EvolutionParams& e = def.evolution;
+        const exp::EvolutionParams& e = def.evolution;
         it->second = {def.generations, static_cast<double>(def.generations) * (e.population / 2) * e.tournament *
                                            e.stepsPerEval};
       }

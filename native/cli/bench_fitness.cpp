@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/base/rng.h"
-#include "core/expr/fitness.h"
+#include "core/fitness/fitness.h"
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
 
@@ -26,10 +26,10 @@ bool ReadScript(const std::string& name, std::string* source, std::string* error
 
 // Varied steps, so the scripts' branches are taken in no fixed pattern: free space, a wall
 // at medium range and touching, motor commands over the usual -10..10.
-std::vector<expr::FitnessInputs> MakeInputs() {
+std::vector<fitness::FitnessInputs> MakeInputs() {
   base::Rng rng(2024, 7);
-  std::vector<expr::FitnessInputs> inputs(kInputVectors);
-  for (expr::FitnessInputs& in : inputs) {
+  std::vector<fitness::FitnessInputs> inputs(kInputVectors);
+  for (fitness::FitnessInputs& in : inputs) {
     in.m1 = base::UniformIntRange(rng, -10, 10);
     in.m2 = base::UniformIntRange(rng, -10, 10);
     std::uint32_t regime = base::UniformInt(rng, 3);
@@ -41,12 +41,12 @@ std::vector<expr::FitnessInputs> MakeInputs() {
 }
 
 // Evaluations per second over `rounds` passes through `inputs`.
-double Measure(const expr::Program& program, const std::vector<expr::FitnessInputs>& inputs, long rounds,
+double Measure(const fitness::Program& program, const std::vector<fitness::FitnessInputs>& inputs, long rounds,
                double* sink) {
   double start = WallSeconds();
   double sum = 0;
   for (long r = 0; r < rounds; ++r)
-    for (const expr::FitnessInputs& in : inputs) sum += program.Evaluate(in);
+    for (const fitness::FitnessInputs& in : inputs) sum += program.Evaluate(in);
   double seconds = WallSeconds() - start;
   *sink += sum;
   return static_cast<double>(rounds) * static_cast<double>(inputs.size()) / seconds;
@@ -60,7 +60,7 @@ double Median(std::vector<double> v) {
 }  // namespace
 
 int BenchFitness(int repeats) {
-  std::vector<expr::FitnessInputs> inputs = MakeInputs();
+  std::vector<fitness::FitnessInputs> inputs = MakeInputs();
   std::printf("fitness scripts (%d input vectors, %d runs each):\n", kInputVectors, repeats);
   double sink = 0;
   for (const char* name : kScripts) {
@@ -69,9 +69,9 @@ int BenchFitness(int repeats) {
       PrintError("bench", error);
       return kExitFailure;
     }
-    expr::Program program;
+    fitness::Program program;
     base::Diagnostics diags;
-    if (!expr::Compile(source, &program, &diags)) {
+    if (!fitness::Compile(source, &program, &diags)) {
       PrintDiagnostics(name, diags, source);
       return kExitFailure;
     }

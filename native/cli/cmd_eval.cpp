@@ -5,8 +5,8 @@
 
 #include "core/exp/behaviour.h"
 #include "core/exp/controller_file.h"
-#include "core/expr/fitness.h"
-#include "core/gp/evolution.h"
+#include "core/fitness/fitness.h"
+#include "core/exp/evolution.h"
 #include "core/sim/sim_run.h"
 #include "core/sim/world.h"
 #include "native/cli/cli_common.h"
@@ -39,21 +39,21 @@ const char kHelp[] =
 // Averages a fitness script over the first robot's steps.
 class FitnessMeter final : public sim::StepObserver {
  public:
-  FitnessMeter(const expr::Program* program, bool measured) : program_(program), measured_(measured) {}
+  FitnessMeter(const fitness::Program* program, bool measured) : program_(program), measured_(measured) {}
   void AfterStep(std::int64_t, std::size_t robot, const sim::RobotState& state) override {
     if (robot != 0 || !program_) return;
-    sum_ += expr::EvaluateFitness(*program_, gp::FitnessInputsFor(state, measured_), &report_);
+    sum_ += fitness::EvaluateFitness(*program_, exp::FitnessInputsFor(state, measured_), &report_);
     ++count_;
   }
   double Mean() const { return count_ > 0 ? sum_ / count_ : 0; }
-  const expr::NonFiniteReport& Report() const { return report_; }
+  const fitness::NonFiniteReport& Report() const { return report_; }
 
  private:
-  const expr::Program* program_;
+  const fitness::Program* program_;
   bool measured_;
   double sum_ = 0;
   std::int64_t count_ = 0;
-  expr::NonFiniteReport report_;
+  fitness::NonFiniteReport report_;
 };
 
 std::unique_ptr<sim::Controller> LoadController(const std::string& spec, double maxCommand) {
@@ -74,11 +74,11 @@ std::unique_ptr<sim::Controller> LoadController(const std::string& spec, double 
   return exp::MakeProgramController(def, maxCommand, &ds);
 }
 
-bool CompileTask(const std::string& path, expr::Program* program) {
+bool CompileTask(const std::string& path, fitness::Program* program) {
   std::string text;
   if (!ReadInput("eval", path, &text)) return false;
   base::Diagnostics ds;
-  if (!expr::Compile(text, program, &ds)) {
+  if (!fitness::Compile(text, program, &ds)) {
     PrintDiagnostics(path, ds, text);
     return false;
   }
@@ -136,7 +136,7 @@ int RunEval(const Args& argv) {
   sim::WorldDef def;
   if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
   if (def.robots.empty()) return args.Error("the world has no robot to drive");
-  expr::Program task;
+  fitness::Program task;
   if (!taskPath.empty() && !CompileTask(taskPath, &task)) return kExitBadInput;
   std::vector<std::unique_ptr<sim::Controller>> controllers;
   controllers.push_back(LoadController(controllerSpec, def.khepera.maxCommand));

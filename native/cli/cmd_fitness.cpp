@@ -12,7 +12,8 @@
 #include <vector>
 
 #include "core/base/names.h"
-#include "core/expr/fitness.h"
+#include "core/base/number_text.h"
+#include "core/fitness/fitness.h"
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
 
@@ -98,28 +99,28 @@ bool ReadSource(const std::string& file, std::string* source, std::string* error
   return true;
 }
 
-std::vector<std::string> ParamNames(const expr::Program& program) {
+std::vector<std::string> ParamNames(const fitness::Program& program) {
   std::vector<std::string> names;
-  for (const expr::ParamInfo& p : program.Params()) names.push_back(p.name);
+  for (const fitness::ParamInfo& p : program.Params()) names.push_back(p.name);
   return names;
 }
 
 // Applies NAME=VALUE assignments: params always, inputs too when `inputs` is given.
-bool Assign(const std::string& command, const Request& request, expr::Program* program, expr::FitnessInputs* inputs) {
+bool Assign(const std::string& command, const Request& request, fitness::Program* program, fitness::FitnessInputs* inputs) {
   for (const auto& [name, text] : request.assignments) {
     double value;
     if (!ParseNumber(text, &value)) {
       PrintError(command, "'" + name + "=" + text + "': '" + text + "' is not a number");
       return false;
     }
-    if (inputs && expr::SetInput(inputs, name, value)) continue;
+    if (inputs && fitness::SetInput(inputs, name, value)) continue;
     std::vector<std::string> known = ParamNames(*program);
     if (std::find(known.begin(), known.end(), name) != known.end()) {
       if (program->SetParam(name, value)) continue;
       PrintError(command, "param '" + name + "' needs a finite value, not '" + text + "'");
       return false;
     }
-    if (inputs) known.insert(known.end(), expr::InputNames().begin(), expr::InputNames().end());
+    if (inputs) known.insert(known.end(), fitness::InputNames().begin(), fitness::InputNames().end());
     std::string guess = base::ClosestName(name, known);
     PrintError(command, "'" + name + "' is not " + (inputs ? "an input or " : "") + "a param of " + request.file +
                             (guess.empty() ? "" : " (did you mean '" + guess + "'?)"));
@@ -130,7 +131,7 @@ bool Assign(const std::string& command, const Request& request, expr::Program* p
 
 // Reads and compiles the request's script into `program` (its text into `source`), printing
 // diagnostics; -1 to go on, else an exit code.
-int Load(const std::string& command, const Request& request, expr::Program* program, expr::FitnessInputs* inputs,
+int Load(const std::string& command, const Request& request, fitness::Program* program, fitness::FitnessInputs* inputs,
          std::string* source) {
   std::string error;
   if (!ReadSource(request.file, source, &error)) {
@@ -138,22 +139,22 @@ int Load(const std::string& command, const Request& request, expr::Program* prog
     return kExitBadInput;
   }
   base::Diagnostics diags;
-  bool ok = expr::Compile(*source, program, &diags);
+  bool ok = fitness::Compile(*source, program, &diags);
   PrintDiagnostics(request.file, diags, *source);
   if (!ok) return kExitBadInput;
   return Assign(command, request, program, inputs) ? -1 : kExitBadInput;
 }
 
-std::string DescribeParams(const expr::Program& program) {
-  const std::vector<expr::ParamInfo>& params = program.Params();
+std::string DescribeParams(const fitness::Program& program) {
+  const std::vector<fitness::ParamInfo>& params = program.Params();
   std::string text = std::to_string(params.size()) + (params.size() == 1 ? " param" : " params");
   for (std::size_t i = 0; i < params.size(); ++i)
-    text += (i == 0 ? " (" : ", ") + params[i].name + " = " + expr::FormatNumber(params[i].value);
+    text += (i == 0 ? " (" : ", ") + params[i].name + " = " + base::FormatNumber(params[i].value);
   return params.empty() ? text : text + ")";
 }
 
 int Check(const Request& request, const std::string& command) {
-  expr::Program program;
+  fitness::Program program;
   std::string source;
   int rc = Load(command, request, &program, nullptr, &source);
   if (rc >= 0) return rc;
@@ -162,13 +163,13 @@ int Check(const Request& request, const std::string& command) {
 }
 
 int Eval(const Request& request, const std::string& command) {
-  expr::Program program;
-  expr::FitnessInputs inputs;
+  fitness::Program program;
+  fitness::FitnessInputs inputs;
   std::string source;
   int rc = Load(command, request, &program, &inputs, &source);
   if (rc >= 0) return rc;
   double value = program.Evaluate(inputs);
-  std::printf("%s\n", expr::FormatNumber(value).c_str());
+  std::printf("%s\n", base::FormatNumber(value).c_str());
   if (std::isfinite(value)) return kExitOk;
   base::Diagnostic d = program.ExplainNonFinite(inputs);
   d.message += "; evolution counts it as the worst fitness";
@@ -177,7 +178,7 @@ int Eval(const Request& request, const std::string& command) {
 }
 
 int Disasm(const Request& request, const std::string& command) {
-  expr::Program program;
+  fitness::Program program;
   std::string source;
   int rc = Load(command, request, &program, nullptr, &source);
   if (rc >= 0) return rc;

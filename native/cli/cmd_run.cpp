@@ -3,7 +3,7 @@
 
 #include "core/exp/experiment.h"
 #include "core/exp/run.h"
-#include "core/expr/fitness.h"
+#include "core/fitness/fitness.h"
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
 #include "native/cli/progress.h"
@@ -44,7 +44,7 @@ std::string Stem(const std::string& path) {
   return name.substr(0, name.rfind('.'));
 }
 
-std::string ProgressDetail(const gp::Stats& s) {
+std::string ProgressDetail(const exp::Stats& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "gen %d  best %.6g  avg %.6g  entropy %.2f  size %.1f", s.generation, s.bestFitness,
                 s.avgFitness, s.entropy, s.avgSize);
@@ -64,7 +64,7 @@ void ReportNonFinite(const exp::Run& run, bool* reported) {
 int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
   Progress progress(run->Experiment().generations, quiet);
   bool reported = run->NonFinite().count > 0;
-  int rc = EvolveInFolder("run", run, dir, [&](const gp::Stats& s) {
+  int rc = EvolveInFolder("run", run, dir, [&](const exp::Stats& s) {
     ReportNonFinite(*run, &reported);
     progress.Update(run->Generation(), ProgressDetail(s));
   });

@@ -73,10 +73,10 @@ bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::
 }
 
 int EvolveInFolder(std::string_view command, exp::Run* run, const std::string& dir,
-                   const std::function<void(const gp::Stats&)>& onGeneration) {
+                   const std::function<void(const exp::Stats&)>& onGeneration) {
   const int every = run->Experiment().snapshotEvery;
   while (!run->Finished()) {
-    const gp::Stats& s = run->RunGeneration();
+    const exp::Stats& s = run->RunGeneration();
     if (onGeneration) onGeneration(s);
     if (every > 0 && run->Generation() % every == 0 &&
         (!WriteJsonFile(command, dir + "/snapshots/" + SnapshotName(run->Generation()), run->Snapshot()) ||

@@ -14,7 +14,7 @@
 #include "core/base/json.h"
 #include "core/exp/experiment.h"
 #include "core/exp/run.h"
-#include "core/gp/stats.h"
+#include "core/exp/stats.h"
 
 namespace kgp::cli {
 
@@ -47,7 +47,7 @@ bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::
 /// evolution.snapshot_every generations and the outputs at the end. `onGeneration` (may be
 /// empty) sees each generation's statistics. Returns an exit code (0, or 1 on a write error).
 int EvolveInFolder(std::string_view command, exp::Run* run, const std::string& dir,
-                   const std::function<void(const gp::Stats&)>& onGeneration);
+                   const std::function<void(const exp::Stats&)>& onGeneration);
 
 }  // namespace kgp::cli
 

@@ -61,9 +61,9 @@ TEST_CASE("runs classify the champion's behaviour every classify_every generatio
   const std::vector<std::string> small = {"evolution.population=20", "evolution.generations=7",
                                           "evolution.steps_per_eval=5", "evolution.classify_every=3"};
   std::unique_ptr<exp::Run> run = RunToEnd(LoadAsset("obstacle_tree", small));
-  const std::vector<gp::Stats>& rows = run->History();
+  const std::vector<exp::Stats>& rows = run->History();
   REQUIRE(rows.size() == 7);
-  for (const gp::Stats& s : rows) {
+  for (const exp::Stats& s : rows) {
     INFO("generation " << s.generation);
     bool classified = s.generation == 2 || s.generation == 5;
     if (classified) {
@@ -75,7 +75,7 @@ TEST_CASE("runs classify the champion's behaviour every classify_every generatio
   }
   std::vector<std::string> untyped = small;
   untyped.push_back("task.behaviour=none");
-  for (const gp::Stats& s : RunToEnd(LoadAsset("obstacle_tree", untyped))->History()) CHECK(s.behaviour == 0);
+  for (const exp::Stats& s : RunToEnd(LoadAsset("obstacle_tree", untyped))->History()) CHECK(s.behaviour == 0);
 }
 
 TEST_CASE("elitism changes the run and is reproducible", "[exp]") {

@@ -1,7 +1,7 @@
 # Fuzzing the fitness language (tests/fuzz/fitness_fuzz.cpp).
 #
 # Always (native builds): fitness_fuzz_replay feeds every file of the seed corpus once through
-# the fuzz target, as the ctest test native.expr.fuzz_corpus, so a fixed crash stays fixed.
+# the fuzz target, as the ctest test native.fitness.fuzz_corpus, so a fixed crash stays fixed.
 #
 # With -DKGP_BUILD_FUZZERS=ON and clang: the libFuzzer binary fitness_fuzz, with ASan and UBSan:
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
@@ -16,7 +16,7 @@ set(KGP_FITNESS_CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/fitness")
 add_executable(fitness_fuzz_replay fitness_fuzz.cpp replay_main.cpp)
 target_link_libraries(fitness_fuzz_replay PRIVATE kgp_core)
 target_compile_options(fitness_fuzz_replay PRIVATE ${KGP_WARNINGS})
-add_test(NAME native.expr.fuzz_corpus COMMAND fitness_fuzz_replay "${KGP_FITNESS_CORPUS}")
+add_test(NAME native.fitness.fuzz_corpus COMMAND fitness_fuzz_replay "${KGP_FITNESS_CORPUS}")
 
 if(KGP_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -24,7 +24,7 @@ if(KGP_BUILD_FUZZERS)
   endif()
   # The language's own sources, all instrumented (the rest of the core is not involved).
   file(GLOB KGP_FUZZED_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/core/base/*.cpp"
-       "${CMAKE_SOURCE_DIR}/core/expr/*.cpp")
+       "${CMAKE_SOURCE_DIR}/core/fitness/*.cpp")
   set(KGP_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
   add_executable(fitness_fuzz fitness_fuzz.cpp ${KGP_FUZZED_SOURCES})
   target_include_directories(fitness_fuzz PRIVATE "${CMAKE_SOURCE_DIR}")

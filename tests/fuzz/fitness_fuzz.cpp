@@ -16,13 +16,13 @@
 #include <string>
 #include <string_view>
 
-#include "core/expr/compiler.h"
-#include "core/expr/fitness.h"
+#include "core/fitness/detail/compiler.h"
+#include "core/fitness/fitness.h"
 
 namespace {
 
-using kgp::expr::FitnessInputs;
-using kgp::expr::Program;
+using kgp::fitness::FitnessInputs;
+using kgp::fitness::Program;
 
 void Require(bool condition) {
   if (!condition) __builtin_trap();
@@ -47,14 +47,14 @@ FitnessInputs Sample(int which) {
 }
 
 void Exercise(const Program& program, const Program& plain) {
-  kgp::expr::NonFiniteReport report;
+  kgp::fitness::NonFiniteReport report;
   for (int which = 0; which < 8; ++which) {
     FitnessInputs in = Sample(which);
     double value = program.Evaluate(in);
     Require(Same(value, program.Evaluate(in)));
     Require(Same(value, plain.Evaluate(in)));
     Require(program.ExplainNonFinite(in).message.empty() == std::isfinite(value));
-    double fitness = kgp::expr::EvaluateFitness(program, in, &report);
+    double fitness = kgp::fitness::EvaluateFitness(program, in, &report);
     Require(std::isfinite(fitness));
   }
   Require(!program.Disassemble().empty());
@@ -66,17 +66,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view source(reinterpret_cast<const char*>(data), size);
   Program program, plain;
   kgp::base::Diagnostics diags, plainDiags;
-  bool ok = kgp::expr::Compile(source, {}, &program, &diags);
-  kgp::expr::CompileOptions none;
+  bool ok = kgp::fitness::Compile(source, {}, &program, &diags);
+  kgp::fitness::CompileOptions none;
   none.foldConstants = none.selects = false;
-  bool plainOk = kgp::expr::CompileSource(source, {}, none, &plain, &plainDiags);
+  bool plainOk = kgp::fitness::CompileSource(source, {}, none, &plain, &plainDiags);
   Require(ok == plainOk);
   Require(ok != kgp::base::HasErrors(diags));
   if (!ok) return 0;
   Exercise(program, plain);
   // Params changed at run time, and the same through compile-time overrides.
   std::map<std::string, double> overrides;
-  for (const kgp::expr::ParamInfo& p : program.Params()) {
+  for (const kgp::fitness::ParamInfo& p : program.Params()) {
     double value = p.defaultValue * -3 + 0.25;
     Require(program.SetParam(p.name, value) == std::isfinite(value));
     Require(plain.SetParam(p.name, value) == std::isfinite(value));
@@ -85,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Exercise(program, plain);
   Program overridden;
   kgp::base::Diagnostics more;
-  Require(kgp::expr::Compile(source, overrides, &overridden, &more));
+  Require(kgp::fitness::Compile(source, overrides, &overridden, &more));
   Exercise(overridden, plain);
   return 0;
 }

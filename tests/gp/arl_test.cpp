@@ -550,7 +550,7 @@ TEST_CASE("ARL runs are deterministic", "[gp][arl]") {
 
 TEST_CASE("a short ARL run begins epochs and grows its function set", "[gp][arl]") {
   std::unique_ptr<exp::Run> run = exp::testing::RunToEnd(exp::testing::LoadAsset("obstacle_tree", kShortRun));
-  const gp::Stats& last = run->History().back();
+  const exp::Stats& last = run->History().back();
   CHECK(last.method.epochs > 0);
   CHECK(last.method.functionSetSize > 0);
   // The champion's text re-runs as a controller.

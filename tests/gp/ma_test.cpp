@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/exp/controller_file.h"
+#include "core/exp/evolution.h"
 #include "core/gp/ma_method.h"
 #include "core/gp/registry.h"
 #include "core/gp/tree_method.h"
@@ -433,8 +434,8 @@ TEST_CASE("a saved ma champion runs again as a controller", "[gp][ma]") {
     s.light[i] = 300;
   }
   sim::MotorCommand cmd = c->Step(s);
-  ProgramOutputs direct = m.Run(best, ProgramInputsFor(s));
-  sim::MotorCommand expected = ScaleOutputs(direct, 1, 10);
+  ProgramOutputs direct = m.Run(best, exp::ProgramInputsFor(s));
+  sim::MotorCommand expected = exp::ScaleOutputs(direct, 1, 10);
   CHECK(cmd.left == expected.left);
   CHECK(cmd.right == expected.right);
 }

@@ -6,7 +6,7 @@
 
 #include "core/base/json.h"
 #include "core/exp/experiment.h"
-#include "core/gp/stats.h"
+#include "core/exp/stats.h"
 #include "core/viewer/plot.h"
 #include "core/viewer/session.h"
 #include "core/viewer/stats_columns.h"
@@ -53,11 +53,11 @@ TEST_CASE("tick labels carry the decimals the step needs", "[viewer]") {
 }
 
 TEST_CASE("the statistics table lists every stats.csv column", "[viewer]") {
-  std::string header = gp::StatsCsvHeader();
+  std::string header = exp::StatsCsvHeader();
   std::string expected = "generation";
   for (const viewer::StatsColumn& c : viewer::StatsColumns()) expected += std::string(",") + c.name;
   CHECK(expected + "\n" == header);
-  gp::Stats s;
+  exp::Stats s;
   s.entropy = 1.5;
   s.collisions = 7;
   viewer::StatsSeries series;
