@@ -2,15 +2,11 @@
 # packaged under /assets) next to our own index.html and kgp.js, all in <build>/app/ — a
 # folder any static file server can serve; nothing is fetched from the network at run time.
 set(KGP_WEB_DIR "${CMAKE_BINARY_DIR}/app")
-set(KGP_IMGUI_BACKENDS "${IMGUI_DIR}/backends/imgui_impl_glfw.cpp" "${IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
-
-add_executable(kgp-web main.cpp "${CMAKE_SOURCE_DIR}/native/gui/shell.cpp" ${KGP_IMGUI_BACKENDS})
-target_link_libraries(kgp-web PRIVATE kgp_viewer)
-target_include_directories(kgp-web SYSTEM PRIVATE "${IMGUI_DIR}")
-target_compile_definitions(kgp-web PRIVATE IMGUI_IMPL_OPENGL_ES3)
+add_executable(kgp-web main.cpp)
+target_link_libraries(kgp-web PRIVATE kgp_shell)
+target_compile_options(kgp-web PRIVATE ${KGP_WARNINGS})
 file(GLOB_RECURSE KGP_WEB_ASSETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assets/*")
-target_link_options(kgp-web PRIVATE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-                    -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
+target_link_options(kgp-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
                     "--preload-file=${CMAKE_SOURCE_DIR}/assets@/assets")
 set_target_properties(kgp-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${KGP_WEB_DIR}" SUFFIX ".js"
                       LINK_DEPENDS "${KGP_WEB_ASSETS}")

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/base/json.h"
-#include "native/gui/shell.h"
+#include "shell/shell.h"
 #include "core/viewer/app.h"
 #include "imgui.h"
 

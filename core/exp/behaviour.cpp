@@ -9,7 +9,6 @@
 #include "core/exp/controller_file.h"
 #include "core/exp/experiment.h"
 
-// [SECTION] task kinds
 // [SECTION] probes
 // [SECTION] measuring
 // [SECTION] rules
@@ -17,30 +16,6 @@
 // [SECTION] output
 
 namespace kgp::exp {
-namespace {
-
-// ORDER TaskKind: the names below follow the enum.
-constexpr const char* kTaskKindNames[] = {"none", "obstacle", "wall", "light"};
-static_assert(sizeof kTaskKindNames / sizeof kTaskKindNames[0] == static_cast<int>(TaskKind::kLight) + 1);
-
-}  // namespace
-
-// [SECTION] task kinds ---------------------------------------------------------------------------
-
-const char* TaskKindName(TaskKind kind) { return kTaskKindNames[static_cast<int>(kind)]; }
-
-bool ParseTaskKind(std::string_view name, TaskKind* out) {
-  for (int i = 0; i <= static_cast<int>(TaskKind::kLight); ++i) {
-    if (name == kTaskKindNames[i]) {
-      *out = static_cast<TaskKind>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
-const char* TaskKindChoices() { return "obstacle, wall, light or none"; }
-
 namespace {
 
 // [SECTION] probes -------------------------------------------------------------------------------
@@ -300,7 +275,8 @@ Behaviour ClassifyBehaviour(TaskKind task, const BehaviourMetrics& m, const Beha
     case TaskKind::kObstacle: return ClassifyObstacle(m, t);
     case TaskKind::kWall: return ClassifyWall(m, t);
     case TaskKind::kLight: return ClassifyLight(m, t);
-    case TaskKind::kNone: break;
+    case TaskKind::kNone:
+    case TaskKind::kCount: break;
   }
   return {0, "no behaviour types for this task"};
 }

@@ -20,6 +20,7 @@
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/exp/task.h"
 #include "core/sim/controller.h"
 #include "core/sim/sim_run.h"
 #include "core/sim/world.h"
@@ -27,16 +28,6 @@
 namespace kgp::exp {
 
 struct ExperimentDef;
-
-/// Which of the paper's tasks an experiment is (experiment/1 `task.behaviour`).
-enum class TaskKind { kNone, kObstacle, kWall, kLight };
-
-/// "none", "obstacle", "wall", "light".
-const char* TaskKindName(TaskKind kind);
-/// Parses a TaskKindName(); false for anything else.
-bool ParseTaskKind(std::string_view name, TaskKind* out);
-/// The accepted names, for messages: "obstacle, wall, light or none".
-const char* TaskKindChoices();
 
 /// How a controller reacts to one sensor modality, from the probes (see the file comment).
 struct Sensitivity {

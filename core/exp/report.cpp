@@ -14,6 +14,8 @@
 #include <limits>
 #include <set>
 
+#include "core/exp/task.h"
+
 namespace kgp::exp {
 namespace {
 
@@ -36,25 +38,8 @@ constexpr const char* kScoreKeys[] = {"entropy_stability", "size_stability", "be
 constexpr const char* kScoreLabels[] = {"entropy stability", "size stability", "behavioural performance"};
 static_assert(sizeof kScoreKeys / sizeof kScoreKeys[0] == kScoreCount);
 
-constexpr const char* kKnownTasks[] = {"obstacle", "wall", "light"};
-constexpr const char* kKnownMethods[] = {"tree", "linear", "adf", "ma", "arl"};
-
-// The paper's Table 3.3, per method in kKnownMethods order, scores in Score order.
-constexpr Rating kPaperTable[5][3] = {
-    {Rating::kAverage, Rating::kAverage, Rating::kAverage},        // tree
-    {Rating::kExcellent, Rating::kExcellent, Rating::kPoor},       // linear
-    {Rating::kPoor, Rating::kAverage, Rating::kAverage},           // adf
-    {Rating::kAverage, Rating::kPoor, Rating::kAverage},           // ma
-    {Rating::kExcellent, Rating::kExcellent, Rating::kExcellent},  // arl
-};
-
-int IndexIn(const char* const* list, int n, const std::string& name) {
-  for (int i = 0; i < n; ++i)
-    if (name == list[i]) return i;
-  return n;
-}
-int TaskRank(const std::string& t) { return IndexIn(kKnownTasks, 3, t); }
-int MethodRank(const std::string& m) { return IndexIn(kKnownMethods, 5, m); }
+using gp::MethodRank;
+using gp::MethodTitle;
 
 // ----------------------------------------------------------------------------------------------
 // [SECTION] reading: stats.csv, experiment.json, batch.json
@@ -279,8 +264,8 @@ const char* ScoreKey(Score s) { return kScoreKeys[static_cast<int>(s)]; }
 const char* ScoreLabel(Score s) { return kScoreLabels[static_cast<int>(s)]; }
 
 Rating PaperRating(const std::string& method, Score s) {
-  int rank = MethodRank(method);
-  return rank < 5 ? kPaperTable[rank][static_cast<int>(s)] : Rating::kUnknown;
+  const gp::MethodInfo* m = gp::FindMethod(method);
+  return m ? m->paper[static_cast<int>(s)] : Rating::kUnknown;
 }
 
 int CommonClassifyEvery(const std::vector<const GroupSummary*>& groups) {
@@ -575,34 +560,16 @@ std::string Escape(std::string_view text) {
   return out;
 }
 
-std::string TaskTitle(const std::string& task) {
-  if (task == "obstacle") return "Obstacle avoidance";
-  if (task == "wall") return "Wall following";
-  if (task == "light") return "Light avoidance";
-  return task;
-}
-
-std::string MethodTitle(const std::string& method) {
-  if (method == "tree") return "tree GP";
-  if (method == "linear") return "linear GP";
-  if (method == "adf") return "ADF HGP";
-  if (method == "ma") return "MA HGP";
-  if (method == "arl") return "ARL HGP";
-  return method;
-}
-
-// Colour-blind-safe, distinct hues; unknown methods take the rest in order.
+// A registered method's own colour; unregistered methods take these in order.
 std::string MethodColour(const Report& report, const std::string& method) {
-  static const char* const kKnown[] = {"#3b6fb6", "#e8871e", "#2f9e44", "#9c5fb5", "#d6333b"};
   static const char* const kOthers[] = {"#8c6d31", "#17a2b8", "#6c757d", "#c2185b", "#4e342e"};
-  int rank = MethodRank(method);
-  if (rank < 5) return kKnown[rank];
+  if (const gp::MethodInfo* m = gp::FindMethod(method)) return m->colour;
   int other = 0;
   for (const std::string& m : report.methods) {
     if (m == method) break;
-    if (MethodRank(m) >= 5) ++other;
+    if (!gp::FindMethod(m)) ++other;
   }
-  return kOthers[other % 5];
+  return kOthers[other % std::size(kOthers)];
 }
 
 }  // namespace
@@ -825,9 +792,9 @@ std::string OverallTable(const Report& report) {
   for (const OverallRow& row : report.overall) {
     s += "<tr><td class=\"l\">" + Escape(MethodTitle(row.method)) + "</td>";
     for (int k = 0; k < kScoreCount; ++k) s += RatingCell(row.rating[k], row.ratio[k], true);
-    int rank = MethodRank(row.method);
+    const bool known = gp::FindMethod(row.method) != nullptr;
     for (int k = 0; k < kScoreCount; ++k)
-      s += rank < 5 ? RatingCell(kPaperTable[rank][k], kNaN, false) : "<td class=\"l unknown\">—</td>";
+      s += known ? RatingCell(PaperRating(row.method, Score(k)), kNaN, false) : "<td class=\"l unknown\">—</td>";
     s += "</tr>";
   }
   return s + "</table>";

@@ -24,6 +24,7 @@
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/gp/registry.h"
 
 namespace kgp::exp {
 
@@ -104,13 +105,14 @@ struct FirstOccurrence {
   double min = 0, mean = 0, max = 0;
 };
 
-enum class Rating { kUnknown, kPoor, kAverage, kExcellent };
+using Rating = gp::Rating;
 /// "poor", "average", "excellent" or "unknown".
 const char* RatingName(Rating r);
 
-/// Table 3.3's three scores. ORDER: kScoreKeys in report.cpp.
-enum class Score { kEntropyStability, kSizeStability, kBehaviour, kCount };
-inline constexpr int kScoreCount = static_cast<int>(Score::kCount);
+/// Table 3.3's three scores, one per criterion of the paper's table. ORDER: kScoreKeys in
+/// report.cpp.
+using Score = gp::Criterion;
+inline constexpr int kScoreCount = gp::kCriterionCount;
 
 /// A metric's stats.csv column and summary key ("avg_sc") and its label ("average SC").
 const char* MetricColumnName(Metric m);

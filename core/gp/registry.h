@@ -1,13 +1,16 @@
-// The GP methods by name: what an experiment file's "method" selects.
+// The GP methods, one table: what an experiment file's "method" selects, and what every page,
+// plot and menu says about a method. Adding a method is one row in registry.cpp.
 //
 //   auto method = gp::CreateMethod("tree", params, "/method/params", &errors);
-//   if (!method) ...                        // errors located under /method/params
-//   base::Json resolved = method->Params(); // every default filled in, for the saved experiment
+//   if (!method) ...                         // errors located under /method/params
+//   base::Json resolved = method->Params();  // every default filled in, for the saved experiment
+//   const gp::MethodInfo* info = gp::FindMethod("adf");  // info->title == "ADF HGP"
 #ifndef KGP_GP_REGISTRY_H
 #define KGP_GP_REGISTRY_H
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/diagnostic.h"
@@ -16,8 +19,37 @@
 
 namespace kgp::gp {
 
-/// The registered method names, in registration order ("tree", "linear", ...).
+/// A rating of the paper's Table 3.3 (and of the study reports that recompute it).
+enum class Rating { kUnknown, kPoor, kAverage, kExcellent, kCount };
+/// The criteria of Table 3.3, in its column order.
+enum class Criterion { kEntropyStability, kSizeStability, kBehaviour, kCount };
+inline constexpr int kCriterionCount = static_cast<int>(Criterion::kCount);
+
+/// Builds a method from its parameter object (see CreateMethod); nullptr with errors.
+using MethodFactory = std::unique_ptr<Method> (*)(const base::Json& params, const std::string& path,
+                                                  base::Diagnostics* errors);
+
+/// One registered method.
+struct MethodInfo {
+  const char* name;     ///< "tree": the experiment file's method.name
+  const char* title;    ///< "tree GP": what reports, plots and menus show
+  const char* summary;  ///< one sentence for tooltips and help texts
+  const char* colour;   ///< "#3b6fb6": the method's colour in every plot (a colour-blind-safe set)
+  MethodFactory create;
+  base::Json (*defaults)();                ///< every parameter at its default, as Method::Params()
+  Rating paper[kCriterionCount];           ///< the paper's Table 3.3 row, by Criterion
+};
+
+/// Every method, in the paper's order (tree, linear, adf, ma, arl).
+const std::vector<MethodInfo>& Methods();
+/// The method called `name`, or nullptr.
+const MethodInfo* FindMethod(std::string_view name);
+/// The position of `name` in Methods() (for ordering), or Methods().size() if unknown.
+int MethodRank(std::string_view name);
+/// The registered method names, in the paper's order.
 std::vector<std::string> MethodNames();
+/// `name`'s title ("ADF HGP"), or `name` itself for an unregistered method.
+std::string MethodTitle(std::string_view name);
 
 /// A new method `name` configured by `params` (its parameter object, without the name; null
 /// means all defaults). `jsonPath` is the JSON pointer of `params`, used to locate errors; an

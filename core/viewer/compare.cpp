@@ -46,7 +46,8 @@ void DrawCompare(App& app, App::Impl& m) {
     if (i % cols != 0) ImGui::SameLine(0, 4);
     ImGui::BeginGroup();
     const exp::Run& run = c.session.Run();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(SeriesColor(i)), "%s  gen %d  best %.4g", run.Experiment().method.c_str(),
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(MethodColor(run.Experiment().method, i)), "%s  gen %d  best %.4g",
+                       run.Experiment().method.c_str(),
                        run.Generation(), run.History().empty() ? 0.0 : run.History().back().bestFitness);
     ImGui::PushID(i);
     c.view.Draw("##cmp", c.session.World(), &c.session, cell, style);
@@ -67,7 +68,7 @@ void OverlayPlot(App::Impl& m, const char* title, const char* column) {
     CompareRun& run = *m.compareRuns[i];
     labels.push_back(run.session.Run().Experiment().method);
     const std::vector<double>& v = run.series.Column(c);
-    lines.push_back({labels.back().c_str(), v.data(), v.size(), SeriesColor(static_cast<int>(i))});
+    lines.push_back({labels.back().c_str(), v.data(), v.size(), MethodColor(labels.back(), static_cast<int>(i))});
   }
   Plot(title, title, lines.data(), static_cast<int>(lines.size()), ImVec2(-1, ImGui::GetFontSize() * 10));
 }

@@ -24,6 +24,13 @@ bool BeginPanel(App::Impl& m, const char* name, bool* open, ImGuiWindowFlags fla
   return ImGui::Begin(name, open, flags);
 }
 
+ImU32 MethodColor(const std::string& method, int index) {
+  const gp::MethodInfo* info = gp::FindMethod(method);
+  unsigned rgb = 0;
+  if (!info || std::sscanf(info->colour, "#%6x", &rgb) != 1) return SeriesColor(index);
+  return IM_COL32((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff, 255);
+}
+
 void HelpMarker(const char* text) {
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
@@ -194,18 +201,18 @@ void DrawMethodChoice(App::Impl& m) {
   base::Json& method = m.draft["method"];
   std::string name = method.value("name", "tree");
   if (ImGui::BeginCombo("method", name.c_str())) {
-    for (const std::string& n : gp::MethodNames()) {
-      if (!ImGui::Selectable(n.c_str(), n == name) || n == name) continue;
-      base::Diagnostics ds;
-      std::unique_ptr<gp::Method> fresh = gp::CreateMethod(n, base::Json::object(), "/method", &ds);
-      method = fresh ? fresh->Params() : base::Json::object();
-      method["name"] = n;
-      m.draftDirty = true;
+    for (const gp::MethodInfo& info : gp::Methods()) {
+      const bool selected = name == info.name;
+      if (ImGui::Selectable(info.name, selected) && !selected) {
+        method = info.defaults();
+        method["name"] = info.name;
+        m.draftDirty = true;
+      }
+      Tooltip(info.summary);
     }
     ImGui::EndCombo();
   }
-  Tooltip("tree: Koza-style trees; linear: register programs; adf: trees with automatically defined "
-          "functions; ma: module acquisition; arl: adaptive representation through learning.");
+  if (const gp::MethodInfo* info = gp::FindMethod(name)) Tooltip((std::string(info->title) + ": " + info->summary).c_str());
 }
 
 void ApplyDraft(App& app, App::Impl& m) {

@@ -180,7 +180,8 @@ void Results::DrawTask(const std::string& task) {
       int colour = 0;
       while (colour < static_cast<int>(summary_.methods.size()) && summary_.methods[colour] != g->method) ++colour;
       const exp::Band& b = g->bands[m];
-      lines.push_back({g->method.c_str(), b.median.data(), b.median.size(), SeriesColor(colour), b.q1.data(), b.q3.data()});
+      lines.push_back({g->method.c_str(), b.median.data(), b.median.size(), MethodColor(g->method, colour), b.q1.data(),
+                       b.q3.data()});
     }
     const std::string title = std::string(exp::MetricLabel(metric)) + " (median, interquartile band)";
     Plot(exp::MetricColumnName(metric), title.c_str(), lines.data(), static_cast<int>(lines.size()),

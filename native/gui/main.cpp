@@ -15,7 +15,7 @@
 #include "core/viewer/app.h"
 #include "imgui.h"
 #include "native/gui/png.h"
-#include "native/gui/shell.h"
+#include "shell/shell.h"
 
 namespace {
 

@@ -80,6 +80,9 @@ struct App::Impl {
 /// ImGui::Begin with the window placed by App::Layout (when it is first shown and whenever
 /// the display size changes).
 bool BeginPanel(App::Impl& m, const char* name, bool* open = nullptr, ImGuiWindowFlags flags = 0);
+/// The colour of `method` in every plot (gp::MethodInfo::colour); the index-th series colour
+/// for a method that is not registered.
+ImU32 MethodColor(const std::string& method, int index);
 /// A "(?)" marker with `text` as its tooltip, on the same line as the previous item.
 void HelpMarker(const char* text);
 /// The tooltip for an experiment key (e.g. "population"), or nullptr.

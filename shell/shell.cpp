@@ -1,4 +1,4 @@
-#include "native/gui/shell.h"
+#include "shell/shell.h"
 
 #include <dirent.h>
 

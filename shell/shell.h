@@ -2,8 +2,8 @@
 // GLFW + WebGL2) and kgp-gui (native/gui/main.cpp, GLFW + OpenGL 3): window and Dear ImGui
 // set-up with their backends, the per-frame calls around viewer::App::Frame, scaling for
 // high-DPI displays, and reading the experiment presets from a (real or packaged) folder.
-#ifndef KGP_NATIVE_GUI_SHELL_H
-#define KGP_NATIVE_GUI_SHELL_H
+#ifndef KGP_SHELL_SHELL_H
+#define KGP_SHELL_SHELL_H
 
 #include <string>
 #include <vector>
