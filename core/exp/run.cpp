@@ -116,7 +116,7 @@ bool Run::Resume(const base::Json& snapshot, base::Diagnostics* errors) {
   std::vector<exp::Stats> rows;
   for (std::size_t i = 0; i < history->size(); ++i) {
     exp::Stats s;
-    if (!exp::StatsFromJson((*history)[i], &s)) return fail(base::JoinPath("/history", i), "malformed statistics row");
+    if (!exp::StatsFromJson((*history)[i], base::JoinPath("/history", i), &s, errors)) return false;
     rows.push_back(std::move(s));
   }
   evolution_->Initialize();  // the population's shape; Load replaces it

@@ -44,12 +44,12 @@ base::Json StatsToJson(const Stats& s) {
           {"best_program", s.bestProgram}};
 }
 
-bool StatsFromJson(const base::Json& j, Stats* out) {
-  if (!j.is_object()) return false;
+bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, base::Diagnostics* errors) {
+  const std::size_t before = errors->size();
   Stats s;
-  base::Diagnostics ds;
   {
-    base::ObjectReader r(j, "", &ds);
+    base::ObjectReader r(j, path, errors);
+    if (!r.Ok()) return false;
     r.Int("generation", &s.generation, 0);
     r.Number("best_fitness", &s.bestFitness, -std::numeric_limits<double>::max());
     r.Number("avg_fitness", &s.avgFitness, -std::numeric_limits<double>::max());
@@ -71,7 +71,7 @@ bool StatsFromJson(const base::Json& j, Stats* out) {
     s.rescues = static_cast<std::int64_t>(rescues);
     s.nonFinite = static_cast<std::int64_t>(nonFinite);
   }
-  if (base::HasErrors(ds)) return false;
+  if (base::HasErrorsSince(*errors, before)) return false;
   *out = std::move(s);
   return true;
 }

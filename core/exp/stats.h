@@ -36,8 +36,9 @@ std::string StatsCsvHeader();
 std::string StatsCsvRow(const Stats& s);
 /// One row as a JSON object (with the best program).
 base::Json StatsToJson(const Stats& s);
-/// Reads StatsToJson back; false if malformed.
-bool StatsFromJson(const base::Json& j, Stats* out);
+/// Reads StatsToJson back (the object at JSON path `path`); false with located errors, and
+/// *out unchanged, if it is malformed.
+bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, base::Diagnostics* errors);
 
 
 }  // namespace kgp::exp

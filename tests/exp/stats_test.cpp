@@ -22,10 +22,13 @@ TEST_CASE("statistics rows round-trip through JSON and render as CSV", "[exp][st
   s.behaviour = 3;
   s.bestProgram = "(m1 s0)\n(m2 s1)\n";
   Stats back;
-  REQUIRE(StatsFromJson(StatsToJson(s), &back));
+  kgp::base::Diagnostics errors;
+  REQUIRE(StatsFromJson(StatsToJson(s), "/row", &back, &errors));
   CHECK(StatsCsvRow(back) == StatsCsvRow(s));
   CHECK(back.bestProgram == s.bestProgram);
   CHECK(StatsCsvRow(s) == "7,181.5,-12.25,40,80.5,80.5,80.5,1.5,0,0,3,0,2,0,3\n");
   CHECK(StatsCsvHeader().rfind("generation,best_fitness,avg_fitness,collisions,avg_size,avg_sc,avg_ec,entropy", 0) == 0);
-  CHECK_FALSE(StatsFromJson(kgp::base::Json::array(), &back));
+  CHECK_FALSE(StatsFromJson(kgp::base::Json::array(), "/row", &back, &errors));
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].path == "/row");
 }
