@@ -33,9 +33,9 @@ if(KGP_BUILD_VIEWER)
   target_compile_options(kgp_viewer_tests PRIVATE ${KGP_WARNINGS})
   if(EMSCRIPTEN)
     target_link_options(kgp_viewer_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1)
-    add_test(NAME wasm.kgp_viewer_tests COMMAND node --no-experimental-fetch $<TARGET_FILE:kgp_viewer_tests>)
+    add_test(NAME wasm.kgp_viewer_tests COMMAND node --no-experimental-fetch $<TARGET_FILE:kgp_viewer_tests> --warn NoAssertions)
   else()
-    add_test(NAME native.kgp_viewer_tests COMMAND kgp_viewer_tests)
+    add_test(NAME native.kgp_viewer_tests COMMAND kgp_viewer_tests --warn NoAssertions)
   endif()
 endif()
 
@@ -58,7 +58,7 @@ if(EMSCRIPTEN)
   target_link_options(kgp_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1
                       -sTOTAL_STACK=8388608)
   add_test(NAME wasm.kgp_tests
-           COMMAND node --no-experimental-fetch --stack-size=8000 $<TARGET_FILE:kgp_tests> "~[slow]")
+           COMMAND node --no-experimental-fetch --stack-size=8000 $<TARGET_FILE:kgp_tests> "~[slow]" --warn NoAssertions)
 else()
   include(/usr/lib/cmake/Catch2/Catch.cmake)
   catch_discover_tests(kgp_tests TEST_PREFIX "native." EXTRA_ARGS "--warn" "NoAssertions")
@@ -74,3 +74,11 @@ endif()
 add_test(NAME link_guard.no_libm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_no_libm.sh ${KGP_NM}
                  $<TARGET_FILE:kgp_base> $<TARGET_FILE:kgp_core> $<TARGET_FILE:box2d>)
+
+# The layer guard (docs/architecture.md): no file includes a layer above its own, no detail/
+# header leaves its folder, no platform header enters the core. Sources only: native builds.
+if(NOT EMSCRIPTEN)
+  add_test(NAME layers.includes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${CMAKE_SOURCE_DIR})
+  add_test(NAME layers.guard_catches_violations
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh)
+endif()

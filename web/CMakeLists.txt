@@ -4,7 +4,7 @@
 set(KGP_WEB_DIR "${CMAKE_BINARY_DIR}/app")
 add_executable(kgp-web main.cpp)
 target_link_libraries(kgp-web PRIVATE kgp_shell)
-target_compile_options(kgp-web PRIVATE ${KGP_WARNINGS})
+target_compile_options(kgp-web PRIVATE ${KGP_WARNINGS} -Wno-gnu-zero-variadic-macro-arguments)  # EM_ASM without arguments
 file(GLOB_RECURSE KGP_WEB_ASSETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/assets/*")
 target_link_options(kgp-web PRIVATE -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
                     "--preload-file=${CMAKE_SOURCE_DIR}/assets@/assets")

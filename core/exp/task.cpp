@@ -1,5 +1,7 @@
 #include "core/exp/task.h"
 
+#include "core/base/enum_table.h"
+
 namespace kgp::exp {
 namespace {
 
@@ -16,14 +18,7 @@ constexpr TaskInfo kTasks[] = {
     {TaskKind::kWall, "wall", "Wall following"},
     {TaskKind::kLight, "light", "Light avoidance"},
 };
-static_assert(sizeof kTasks / sizeof kTasks[0] == kTaskKindCount, "ORDER TaskKind: one row per task");
-
-constexpr bool RowsInOrder() {
-  for (int i = 0; i < kTaskKindCount; ++i)
-    if (static_cast<int>(kTasks[i].kind) != i) return false;
-  return true;
-}
-static_assert(RowsInOrder(), "ORDER TaskKind: rows follow the enum");
+static_assert(base::IsEnumTable(kTasks, &TaskInfo::kind), "ORDER TaskKind: one row per task, in order");
 
 const TaskInfo* FindTask(std::string_view name) {
   for (const TaskInfo& t : kTasks)

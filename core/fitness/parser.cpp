@@ -3,6 +3,7 @@
 #include <iterator>
 #include <map>
 
+#include "core/base/enum_table.h"
 #include "core/base/names.h"
 #include "core/fitness/detail/builtins.h"
 
@@ -57,12 +58,14 @@ class Parser {
   using PrefixFn = int (Parser::*)();
   using InfixFn = int (Parser::*)(int left);
   struct Rule {
+    TokenKind kind;
     PrefixFn prefix;
     InfixFn infix;
     Precedence precedence;  // of the infix use
   };
   static const Rule kRules[];
   static const Rule& RuleFor(TokenKind k) { return kRules[static_cast<int>(k)]; }
+  static constexpr bool RulesInOrder();
 
   struct Argument {
     int node = kNoNode;
@@ -151,45 +154,47 @@ class Parser {
   std::map<std::string_view, const Token*> declarations_;  // first let/param of each name
 };
 
-// ORDER TOKEN: one rule per token kind (counted in Parser::Run).
-const Parser::Rule Parser::kRules[] = {
-    {&Parser::Number, nullptr, Precedence::kNone},            // kNumber
-    {&Parser::Name, nullptr, Precedence::kNone},              // kName
-    {nullptr, &Parser::Binary, Precedence::kTerm},            // kPlus
-    {&Parser::Negate, &Parser::Binary, Precedence::kTerm},    // kMinus
-    {nullptr, &Parser::Binary, Precedence::kFactor},          // kStar
-    {nullptr, &Parser::Binary, Precedence::kFactor},          // kSlash
-    {nullptr, &Parser::Binary, Precedence::kFactor},          // kPercent
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kLess
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kLessEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kGreater
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kGreaterEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kEqualEqual
-    {nullptr, &Parser::Comparison, Precedence::kComparison},  // kNotEqual
-    {nullptr, &Parser::Assign, Precedence::kComparison},      // kAssign
-    {&Parser::Grouping, nullptr, Precedence::kNone},          // kLeftParen
-    {nullptr, nullptr, Precedence::kNone},                    // kRightParen
-    {nullptr, nullptr, Precedence::kNone},                    // kLeftBracket
-    {nullptr, nullptr, Precedence::kNone},                    // kRightBracket
-    {nullptr, nullptr, Precedence::kNone},                    // kComma
-    {nullptr, nullptr, Precedence::kNone},                    // kSemicolon
-    {nullptr, &Parser::Logical, Precedence::kAnd},            // kAnd
-    {nullptr, &Parser::Logical, Precedence::kOr},             // kOr
-    {&Parser::Not, nullptr, Precedence::kNone},               // kNot
-    {&Parser::Conditional, nullptr, Precedence::kNone},       // kIf
-    {nullptr, nullptr, Precedence::kNone},                    // kThen
-    {nullptr, nullptr, Precedence::kNone},                    // kElse
-    {nullptr, nullptr, Precedence::kNone},                    // kLet
-    {nullptr, nullptr, Precedence::kNone},                    // kParam
-    {nullptr, nullptr, Precedence::kNone},                    // kError
-    {nullptr, nullptr, Precedence::kNone},                    // kEnd
+// ORDER TOKEN: one rule per token kind, in the enum's order (checked below).
+constexpr Parser::Rule Parser::kRules[] = {
+    {TokenKind::kNumber, &Parser::Number, nullptr, Precedence::kNone},
+    {TokenKind::kName, &Parser::Name, nullptr, Precedence::kNone},
+    {TokenKind::kPlus, nullptr, &Parser::Binary, Precedence::kTerm},
+    {TokenKind::kMinus, &Parser::Negate, &Parser::Binary, Precedence::kTerm},
+    {TokenKind::kStar, nullptr, &Parser::Binary, Precedence::kFactor},
+    {TokenKind::kSlash, nullptr, &Parser::Binary, Precedence::kFactor},
+    {TokenKind::kPercent, nullptr, &Parser::Binary, Precedence::kFactor},
+    {TokenKind::kLess, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kLessEqual, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kGreater, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kGreaterEqual, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kEqualEqual, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kNotEqual, nullptr, &Parser::Comparison, Precedence::kComparison},
+    {TokenKind::kAssign, nullptr, &Parser::Assign, Precedence::kComparison},
+    {TokenKind::kLeftParen, &Parser::Grouping, nullptr, Precedence::kNone},
+    {TokenKind::kRightParen, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kLeftBracket, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kRightBracket, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kComma, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kSemicolon, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kAnd, nullptr, &Parser::Logical, Precedence::kAnd},
+    {TokenKind::kOr, nullptr, &Parser::Logical, Precedence::kOr},
+    {TokenKind::kNot, &Parser::Not, nullptr, Precedence::kNone},
+    {TokenKind::kIf, &Parser::Conditional, nullptr, Precedence::kNone},
+    {TokenKind::kThen, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kElse, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kLet, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kParam, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kError, nullptr, nullptr, Precedence::kNone},
+    {TokenKind::kEnd, nullptr, nullptr, Precedence::kNone},
 };
+
+constexpr bool Parser::RulesInOrder() { return base::IsEnumTable(kRules, &Rule::kind); }
 
 // ---- Statements ---------------------------------------------------------------------------
 
 // script := (let | param)* expression ";"? END
 void Parser::Run() {
-  static_assert(std::size(kRules) == kTokenKindCount, "ORDER TOKEN: one rule per token kind");
+  static_assert(RulesInOrder(), "ORDER TOKEN: one rule per token kind, in order");
   int errorsBefore = reporter_->ErrorCount();
   while (!fatal_ && (Check(TokenKind::kLet) || Check(TokenKind::kParam))) {
     Declaration(Advance().kind == TokenKind::kParam);

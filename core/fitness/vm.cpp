@@ -247,6 +247,7 @@ double Execute(const detail::Chunk& chunk, const double* params, const FitnessIn
       case OpCode::kReturn:
         if constexpr (kTraced) tracer->Finish(a, origin);
         return a;
+      case OpCode::kCount: break;  // not an opcode
     }
     if constexpr (kTraced) tracer->After(ins, r);
   }

@@ -1,6 +1,7 @@
 #include "core/gp/primitives.h"
 
 #include "core/base/assert.h"
+#include "core/base/enum_table.h"
 
 namespace kgp::gp {
 namespace {
@@ -18,14 +19,7 @@ constexpr OpInfo kOpInfo[] = {
     {Op::kShr, "SHR", 2},     {Op::kXor, "XOR", 2},  {Op::kOr, "OR", 2},       {Op::kAnd, "AND", 2},
     {Op::kDiv, "Div", 2},     {Op::kIflte, "IFLTE", 4}, {Op::kCall, "call", -1},
 };
-static_assert(sizeof kOpInfo / sizeof kOpInfo[0] == kOpCount, "ORDER OP: one kOpInfo row per opcode");
-
-constexpr bool RowsInOrder() {
-  for (int i = 0; i < kOpCount; ++i)
-    if (static_cast<int>(kOpInfo[i].op) != i) return false;
-  return true;
-}
-static_assert(RowsInOrder(), "ORDER OP: kOpInfo rows must follow the enum");
+static_assert(base::IsEnumTable(kOpInfo, &OpInfo::op), "ORDER OP: one kOpInfo row per opcode, in order");
 
 const OpInfo& Info(Op op) {
   KGP_ASSERT(static_cast<int>(op) < kOpCount);

@@ -5,7 +5,7 @@ namespace {
 
 // ORDER: ObjectType.
 const char* const kObjectTypeNames[] = {"brick", "cork", "box", "lamp", "lightbox"};
-static_assert(sizeof kObjectTypeNames / sizeof kObjectTypeNames[0] == kObjectTypeCount);
+static_assert(sizeof kObjectTypeNames / sizeof kObjectTypeNames[0] == kObjectTypeCount, "ORDER: ObjectType");
 
 }  // namespace
 

@@ -12,8 +12,8 @@
 namespace kgp::sim {
 
 // ORDER: kObjectTypeNames in world_def.cpp lists the file names in this order.
-enum class ObjectType { kBrick, kCork, kBox, kLamp, kLightBox };
-inline constexpr int kObjectTypeCount = 5;
+enum class ObjectType { kBrick, kCork, kBox, kLamp, kLightBox, kCount };
+inline constexpr int kObjectTypeCount = static_cast<int>(ObjectType::kCount);
 
 /// The name used in world files ("brick", "cork", "box", "lamp", "lightbox").
 const char* ObjectTypeName(ObjectType type);

@@ -43,8 +43,8 @@ struct Host {
 };
 
 /// Speed settings (ORDER: kSpeedNames in app.cpp).
-enum class Speed { kRealTime, kTimes10, kTimes100, kTimes1000, kTurbo };
-inline constexpr int kSpeedCount = 5;
+enum class Speed { kRealTime, kTimes10, kTimes100, kTimes1000, kTurbo, kCount };
+inline constexpr int kSpeedCount = static_cast<int>(Speed::kCount);
 
 /// The numbers the HTML mirror and the test API report.
 struct AppState {

@@ -12,8 +12,8 @@
 namespace kgp::viewer {
 
 /// What a click in the world does.
-enum class Tool { kSelect, kAddBrick, kAddCork, kAddBox, kAddLamp, kAddLightBox, kDelete };
-inline constexpr int kToolCount = 7;
+enum class Tool { kSelect, kAddBrick, kAddCork, kAddBox, kAddLamp, kAddLightBox, kDelete, kCount };
+inline constexpr int kToolCount = static_cast<int>(Tool::kCount);
 /// "Select / drag", "Add brick", ... (ORDER: Tool).
 const char* ToolName(Tool tool);
 

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <climits>
+#include <set>
 
 #include "core/gp/tree.h"
 #include "core/gp/tree_ops.h"
@@ -187,6 +189,64 @@ TEST_CASE("random trees respect a small size limit", "[gp]") {
       REQUIRE(ValidateTree(t, limits).empty());
     }
   }
+}
+
+TEST_CASE("random trees draw every primitive with its odds", "[gp]") {
+  base::Rng rng(7);
+  TreeLimits limits{8, kMaxTreeNodes};
+  int functions[kOpCount] = {}, sensors[2 * kInputsPerKind] = {};
+  int constants = 0, terminals = 0, functionNodes = 0;
+  std::int32_t lowest = kMaxTreeConstant, highest = 0;
+  for (int n = 0; n < 2000; ++n) {
+    for (const Node& node : RandomTree(rng, TreeInit::kFull, 3, limits)) {
+      if (node.arity > 0) {
+        ++functions[static_cast<int>(node.op)];
+        ++functionNodes;
+        continue;
+      }
+      ++terminals;
+      if (node.op == Op::kConst) {
+        ++constants;
+        lowest = std::min(lowest, node.value);
+        highest = std::max(highest, node.value);
+      } else {
+        ++sensors[(node.op == Op::kLight ? kInputsPerKind : 0) + node.value];
+      }
+    }
+  }
+  // Functions uniformly from the ten of the function set; terminals one in 17 each (s0..s7,
+  // l0..l7, the random constant), constants uniformly over 0..8192.
+  for (int op = static_cast<int>(kFirstFunction); op <= static_cast<int>(kLastFunction); ++op) {
+    INFO(OpName(static_cast<Op>(op)));
+    CHECK(functions[op] / static_cast<double>(functionNodes) == Approx(0.1).margin(0.015));
+  }
+  for (int input = 0; input < 2 * kInputsPerKind; ++input) {
+    INFO("input " << input);
+    CHECK(sensors[input] / static_cast<double>(terminals) == Approx(1.0 / 17).margin(0.01));
+  }
+  CHECK(constants / static_cast<double>(terminals) == Approx(1.0 / 17).margin(0.01));
+  CHECK(lowest < 200);
+  CHECK(highest > kMaxTreeConstant - 200);
+}
+
+TEST_CASE("size-limited and grown random trees stay varied and use the room they have", "[gp]") {
+  base::Rng rng(8);
+  for (int maxSize : {7, 20, 60}) {
+    TreeLimits limits{10, maxSize};
+    double total = 0;
+    int largest = 0;
+    for (int n = 0; n < 200; ++n) {
+      int size = static_cast<int>(RandomTree(rng, TreeInit::kFull, 10, limits).size());
+      total += size;
+      largest = std::max(largest, size);
+    }
+    INFO("max size " << maxSize);
+    CHECK(total / 200 > maxSize / 4.0);  // not a single terminal: the depth is lowered step by step
+    CHECK(largest > maxSize / 2);
+  }
+  std::set<std::size_t> sizes;
+  for (int n = 0; n < 300; ++n) sizes.insert(RandomTree(rng, TreeInit::kGrow, 6, {8, 256}).size());
+  CHECK(sizes.size() > 20);  // grow: trees of many shapes
 }
 
 TEST_CASE("Koza point selection picks functions nine times in ten", "[gp]") {

@@ -69,8 +69,9 @@ enum class OpCode : std::uint8_t {
   kUnlessNotEqual,
   kNanExit,  ///< r[d] = NaN, go to b: where a conditional jump sends a NaN condition
   kReturn,        ///< the result is r[a]
+  kCount,         ///< not an opcode: the number of opcodes
 };
-inline constexpr int kOpCount = static_cast<int>(OpCode::kReturn) + 1;
+inline constexpr int kOpCount = static_cast<int>(OpCode::kCount);
 
 /// How an instruction uses its fields; drives register relocation, the disassembler and the
 /// non-finite tracer.
@@ -90,6 +91,7 @@ enum class OpShape : std::uint8_t {
 };
 
 struct OpInfo {
+  OpCode op;
   const char* name;  ///< disassembler mnemonic
   OpShape shape;
 };

@@ -46,8 +46,9 @@ enum class TokenKind : std::uint8_t {
   kParam,
   kError,  // a character already reported; the parser stays silent about it
   kEnd,
+  kCount,  // not a token: the number of token kinds
 };
-inline constexpr int kTokenKindCount = static_cast<int>(TokenKind::kEnd) + 1;
+inline constexpr int kTokenKindCount = static_cast<int>(TokenKind::kCount);
 
 struct Token {
   TokenKind kind = TokenKind::kEnd;
