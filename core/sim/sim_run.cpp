@@ -36,6 +36,15 @@ class CoverageGrid {
 
 }  // namespace
 
+void StepWithControllers(World& world, std::vector<std::unique_ptr<Controller>>& controllers) {
+  KGP_ASSERT(controllers.size() == world.RobotCount());
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    RobotId id = world.RobotAt(i);
+    world.SetMotors(id, controllers[i]->Step(world.Robot(id).sensors));
+  }
+  world.Step();
+}
+
 SimSummary RunSimulation(World& world, std::vector<std::unique_ptr<Controller>>& controllers, std::int64_t steps,
                          StepObserver* observer) {
   const std::size_t n = world.RobotCount();
@@ -43,11 +52,7 @@ SimSummary RunSimulation(World& world, std::vector<std::unique_ptr<Controller>>&
   std::vector<CoverageGrid> coverage(n, CoverageGrid(world.Size()));
   for (std::size_t i = 0; i < n; ++i) coverage[i].Visit(world.Robot(world.RobotAt(i)).pose.pos);
   for (std::int64_t step = 0; step < steps; ++step) {
-    for (std::size_t i = 0; i < n; ++i) {
-      RobotId id = world.RobotAt(i);
-      world.SetMotors(id, controllers[i]->Step(world.Robot(id).sensors));
-    }
-    world.Step();
+    StepWithControllers(world, controllers);
     for (std::size_t i = 0; i < n; ++i) {
       const RobotState& r = world.Robot(world.RobotAt(i));
       coverage[i].Visit(r.pose.pos);

@@ -40,6 +40,10 @@ class StepObserver {
   virtual void AfterStep(std::int64_t step, std::size_t robot, const RobotState& state) = 0;
 };
 
+/// One control step with a controller per robot: each reads its robot's sensors and sets its
+/// motors (controllers[i] drives robot i; one per robot), then the world steps.
+void StepWithControllers(World& world, std::vector<std::unique_ptr<Controller>>& controllers);
+
 /// Runs `steps` control steps; controllers[i] drives robot i (there must be one per robot).
 SimSummary RunSimulation(World& world, std::vector<std::unique_ptr<Controller>>& controllers, std::int64_t steps,
                          StepObserver* observer = nullptr);

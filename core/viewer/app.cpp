@@ -113,17 +113,21 @@ bool App::Reset() {
   return true;
 }
 
+std::vector<Session*> App::Driven() const {
+  if (!impl_->compare) return {main_.get()};
+  std::vector<Session*> sessions;
+  for (const auto& c : impl_->compareRuns) sessions.push_back(&c->session);
+  return sessions;
+}
+
 void App::Step(int steps) {
   running_ = false;
-  if (impl_->compare) {
-    for (auto& c : impl_->compareRuns) c->session.Advance(steps);
-    return;
-  }
-  int done = 0;
-  while (done < steps) {  // across generation ends
-    int taken = 0;
-    main_->Advance(steps - done, &taken);
-    done += taken;
+  for (Session* s : Driven()) {
+    for (int done = 0; done < steps;) {  // across generation ends
+      int taken = 0;
+      s->Advance(steps - done, &taken);
+      done += taken;
+    }
   }
 }
 
@@ -133,11 +137,12 @@ void App::RunGenerations(int count) {
   goal_ = LeadGeneration() + count;
 }
 
-// The generation the controls count in: the main run's, or in compare mode the slowest run's.
+// The generation the controls count in: the slowest driven run's.
 int App::LeadGeneration() const {
-  if (!impl_->compare || impl_->compareRuns.empty()) return main_->Run().Generation();
-  int lead = impl_->compareRuns.front()->session.Run().Generation();
-  for (const auto& c : impl_->compareRuns) lead = std::min(lead, c->session.Run().Generation());
+  std::vector<Session*> driven = Driven();
+  if (driven.empty()) return main_->Run().Generation();
+  int lead = driven.front()->Run().Generation();
+  for (const Session* s : driven) lead = std::min(lead, s->Run().Generation());
   return lead;
 }
 
@@ -314,16 +319,13 @@ void App::Evolve(double frameSeconds) {
 void App::AdvanceAll(long long wanted, double budgetSeconds) {
   Impl& m = *impl_;
   const double start = m.host.now();
+  const std::vector<Session*> driven = Driven();
   long long done = 0;
-  while (done < wanted && m.host.now() - start < budgetSeconds) {
+  while (!driven.empty() && done < wanted && m.host.now() - start < budgetSeconds) {
     const int chunk = static_cast<int>(std::min<long long>(kChunkSteps, wanted - done));
-    int taken = 0;
+    int taken = 0;  // every driven run takes the same steps: their generations are equally long
     bool finished = false;
-    if (m.compare) {
-      for (auto& c : m.compareRuns) finished = c->session.Advance(chunk, &taken) || finished;
-    } else {
-      finished = main_->Advance(chunk, &taken);
-    }
+    for (Session* s : driven) finished = s->Advance(chunk, &taken) || finished;
     done += taken;
     if (!finished) continue;
     const int generation = LeadGeneration();
@@ -333,7 +335,7 @@ void App::AdvanceAll(long long wanted, double budgetSeconds) {
       speed_ = speedBeforeGoal_;
       break;
     }
-    if (goal_ < 0 && !m.compare && main_->Run().Finished()) {
+    if (goal_ < 0 && std::all_of(driven.begin(), driven.end(), [](Session* s) { return s->Run().Finished(); })) {
       running_ = false;
       Notify("Reached the experiment's " + std::to_string(main_->Run().Experiment().generations) +
              " generations: raise evolution.generations to go on");

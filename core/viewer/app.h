@@ -125,6 +125,8 @@ class App {
 
  private:
   void AfterLoad();
+  /// The sessions the controls drive: the main run, or in compare mode every method's run.
+  std::vector<Session*> Driven() const;
   int LeadGeneration() const;
   void ScheduleFrame(double now, double dt);
   void Evolve(double frameSeconds);

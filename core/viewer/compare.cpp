@@ -5,6 +5,7 @@
 
 #include "core/exp/controller_file.h"
 #include "core/gp/registry.h"
+#include "core/sim/sim_run.h"
 #include "core/viewer/detail/panels.h"
 #include "core/viewer/plot.h"
 #include "imgui.h"
@@ -98,8 +99,8 @@ void StartWatch(App& app, App::Impl& m) {
   def.robots.resize(1);  // the champion alone
   base::Diagnostics ds;
   auto watch = std::make_unique<Watch>();
-  watch->controller = exp::MakeProgramController(c, def.khepera.maxCommand, &ds);
-  if (!watch->controller) {
+  watch->controllers.push_back(exp::MakeProgramController(c, def.khepera.maxCommand, &ds));
+  if (!watch->controllers.back()) {
     app.Notify("Cannot run the best program: " + (ds.empty() ? std::string() : ds.front().message), true);
     return;
   }
@@ -113,11 +114,7 @@ void DrawWatch(App& app, App::Impl& m, double frameSeconds) {
   Watch& w = *m.watch;
   // Real time x 4: fast enough to see the behaviour, slow enough to follow it.
   w.carry += 4 * frameSeconds / w.world->StepSeconds();
-  for (int i = 0; i < 40 && w.carry >= 1; ++i, w.carry -= 1) {
-    sim::RobotId id = w.world->RobotAt(0);
-    w.world->SetMotors(id, w.controller->Step(w.world->Robot(id).sensors));
-    w.world->Step();
-  }
+  for (int i = 0; i < 40 && w.carry >= 1; ++i, w.carry -= 1) sim::StepWithControllers(*w.world, w.controllers);
   w.carry = std::fmin(w.carry, 1);
   bool open = true;
   if (BeginPanel(m, "Watch the best", &open)) {

@@ -19,6 +19,7 @@ ImU32 ObjectColor(sim::ObjectType t) {
     case sim::ObjectType::kBox: return IM_COL32(120, 96, 60, 255);
     case sim::ObjectType::kLamp: return IM_COL32(255, 214, 60, 255);
     case sim::ObjectType::kLightBox: return IM_COL32(240, 200, 70, 255);
+    case sim::ObjectType::kCount: break;
   }
   return IM_COL32_WHITE;
 }

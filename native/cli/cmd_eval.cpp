@@ -85,75 +85,82 @@ bool CompileTask(const std::string& path, fitness::Program* program) {
   return true;
 }
 
-// What to print after the run.
-struct EvalOutput {
+struct Options {
+  std::string controller, world, task, motors = "commanded", classify;
+  long long steps = 2000;
+  std::uint64_t seed = 1;
   bool json = false;
-  std::string taskPath;  ///< "" without --task
-  bool classify = false;
-  exp::TaskKind kind = exp::TaskKind::kNone;
+  exp::TaskKind kind = exp::TaskKind::kNone;  ///< --classify's task
 };
 
-void PrintReport(const EvalOutput& o, const exp::BehaviourReport& report, const FitnessMeter& meter) {
+bool ParseArgs(const Args& argv, Options* o, int* rc) {
+  ArgReader args("eval", argv);
+  *rc = kExitOk;
+  while (args.Next()) {
+    if (args.Help(kHelp)) return false;
+    if (args.Flag("--json")) o->json = true;
+    else if (args.Value("--controller", &o->controller) || args.Value("--world", &o->world) ||
+             args.Value("--task", &o->task) || args.Value("--motors", &o->motors) ||
+             args.Value("--classify", &o->classify) || args.Value("--steps", &o->steps, 1, 1000000000LL) ||
+             args.Value("--seed", &o->seed)) {
+    } else {
+      *rc = args.Unknown();
+      return false;
+    }
+  }
+  if (args.Failed()) *rc = kExitBadInput;
+  else if (o->controller.empty() || o->world.empty()) *rc = args.Error("--controller and --world are required");
+  else if (o->motors != "commanded" && o->motors != "measured")
+    *rc = args.Error("--motors: expected commanded or measured");
+  else if (!o->classify.empty() && !exp::ParseTaskKind(o->classify, &o->kind))
+    *rc = args.Error("--classify: expected " + exp::TaskKindChoices() + ", found '" + o->classify + "'");
+  return *rc == kExitOk;
+}
+
+void PrintReport(const Options& o, const exp::BehaviourReport& report, const FitnessMeter& meter) {
   const exp::Behaviour behaviour = exp::ClassifyBehaviour(o.kind, report.metrics);
   if (o.json) {
     base::Json j = sim::SummaryToJson(report.summary);
-    if (!o.taskPath.empty()) j["mean_fitness"] = meter.Mean();
-    if (o.classify) j["behaviour"] = exp::BehaviourToJson(o.kind, behaviour, report.metrics);
+    if (!o.task.empty()) j["mean_fitness"] = meter.Mean();
+    if (!o.classify.empty()) j["behaviour"] = exp::BehaviourToJson(o.kind, behaviour, report.metrics);
     std::printf("%s\n", j.dump().c_str());
     return;
   }
   std::fputs(sim::SummaryToText(report.summary).c_str(), stdout);
-  if (!o.taskPath.empty()) std::printf("mean fitness (%s): %.6g\n", o.taskPath.c_str(), meter.Mean());
-  if (o.classify) std::fputs(exp::BehaviourToText(o.kind, behaviour, report.metrics).c_str(), stdout);
+  if (!o.task.empty()) std::printf("mean fitness (%s): %.6g\n", o.task.c_str(), meter.Mean());
+  if (!o.classify.empty()) std::fputs(exp::BehaviourToText(o.kind, behaviour, report.metrics).c_str(), stdout);
 }
 
 }  // namespace
 
 int RunEval(const Args& argv) {
-  ArgReader args("eval", argv);
-  std::string controllerSpec, worldPath, taskPath, motors = "commanded", classify;
-  long long steps = 2000;
-  std::uint64_t seed = 1;
-  bool json = false;
-  while (args.Next()) {
-    if (args.Help(kHelp)) return kExitOk;
-    if (args.Flag("--json")) json = true;
-    else if (args.Value("--controller", &controllerSpec) || args.Value("--world", &worldPath) ||
-             args.Value("--task", &taskPath) || args.Value("--motors", &motors) ||
-             args.Value("--classify", &classify) ||
-             args.Value("--steps", &steps, 1, 1000000000LL) ||
-             args.Value("--seed", &seed)) {
-    } else {
-      return args.Unknown();
-    }
-  }
-  if (args.Failed()) return kExitBadInput;
-  if (controllerSpec.empty() || worldPath.empty()) return args.Error("--controller and --world are required");
-  if (motors != "commanded" && motors != "measured") return args.Error("--motors: expected commanded or measured");
-  exp::TaskKind kind = exp::TaskKind::kNone;
-  if (!classify.empty() && !exp::ParseTaskKind(classify, &kind))
-    return args.Error("--classify: expected " + std::string(exp::TaskKindChoices()) + ", found '" + classify + "'");
+  Options o;
+  int rc = kExitOk;
+  if (!ParseArgs(argv, &o, &rc)) return rc;
   sim::WorldDef def;
-  if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
-  if (def.robots.empty()) return args.Error("the world has no robot to drive");
+  if (!LoadWorldFile(o.world, &def)) return kExitBadInput;
+  if (def.robots.empty()) {
+    PrintError("eval", "the world has no robot to drive");
+    return kExitBadInput;
+  }
   fitness::Program task;
-  if (!taskPath.empty() && !CompileTask(taskPath, &task)) return kExitBadInput;
+  if (!o.task.empty() && !CompileTask(o.task, &task)) return kExitBadInput;
   std::vector<std::unique_ptr<sim::Controller>> controllers;
-  controllers.push_back(LoadController(controllerSpec, def.khepera.maxCommand));
+  controllers.push_back(LoadController(o.controller, def.khepera.maxCommand));
   if (!controllers.back()) return kExitBadInput;
-  sim::World world(def, seed);
+  sim::World world(def, o.seed);
   for (std::size_t i = 1; i < world.RobotCount(); ++i) controllers.push_back(sim::MakeBraitenberg());
-  FitnessMeter meter(taskPath.empty() ? nullptr : &task, motors == "measured");
+  FitnessMeter meter(o.task.empty() ? nullptr : &task, o.motors == "measured");
   exp::BehaviourReport report;
-  if (classify.empty()) {
-    report.summary = sim::RunSimulation(world, controllers, steps, &meter);
+  if (o.classify.empty()) {
+    report.summary = sim::RunSimulation(world, controllers, o.steps, &meter);
   } else {
     // A second instance to probe: the driving controller never sees a probe.
-    std::unique_ptr<sim::Controller> probe = LoadController(controllerSpec, def.khepera.maxCommand);
+    std::unique_ptr<sim::Controller> probe = LoadController(o.controller, def.khepera.maxCommand);
     if (!probe) return kExitBadInput;
-    report = exp::MeasureBehaviour(world, controllers, *probe, steps, &meter);
+    report = exp::MeasureBehaviour(world, controllers, *probe, o.steps, &meter);
   }
-  PrintReport({json, taskPath, !classify.empty(), kind}, report, meter);
+  PrintReport(o, report, meter);
   return kExitOk;
 }
 

@@ -76,29 +76,37 @@ int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
   return kExitOk;
 }
 
+// --seed and --generations become settings, after the --set ones.
+bool ParseArgs(const Args& argv, Options* o, int* rc) {
+  ArgReader args("run", argv);
+  std::string value;
+  long long seed = -1, generations = -1;
+  *rc = kExitOk;
+  while (args.Next()) {
+    if (args.Help(kHelp)) return false;
+    if (args.Flag("--quiet")) o->quiet = true;
+    else if (args.Value("--set", &value)) o->settings.push_back(value);
+    else if (args.Value("--seed", &seed, 0, (1LL << 53)) || args.Value("--generations", &generations, 1, 10000000) ||
+             args.Value("--out", &o->out) || args.Value("--resume", &o->resume)) {
+    } else if (o->experiment.empty() && args.Positional(&o->experiment)) {
+    } else {
+      *rc = args.Unknown();
+      return false;
+    }
+  }
+  if (args.Failed()) *rc = kExitBadInput;
+  else if (o->resume.empty() == o->experiment.empty()) *rc = args.Error("expected EXP.json or --resume DIR (see --help)");
+  if (seed >= 0) o->settings.push_back("seed=" + std::to_string(seed));
+  if (generations > 0) o->settings.push_back("evolution.generations=" + std::to_string(generations));
+  return *rc == kExitOk;
+}
+
 }  // namespace
 
 int RunRun(const Args& argv) {
-  ArgReader args("run", argv);
   Options o;
-  std::string value;
-  long long seed = -1, generations = -1;
-  while (args.Next()) {
-    if (args.Help(kHelp)) return kExitOk;
-    if (args.Flag("--quiet")) o.quiet = true;
-    else if (args.Value("--set", &value)) o.settings.push_back(value);
-    else if (args.Value("--seed", &seed, 0, (1LL << 53)) || args.Value("--generations", &generations, 1, 10000000) ||
-             args.Value("--out", &o.out) || args.Value("--resume", &o.resume)) {
-    } else if (o.experiment.empty() && args.Positional(&o.experiment)) {
-    } else {
-      return args.Unknown();
-    }
-  }
-  if (args.Failed()) return kExitBadInput;
-  if (o.resume.empty() == o.experiment.empty()) return args.Error("expected EXP.json or --resume DIR (see --help)");
-  if (seed >= 0) o.settings.push_back("seed=" + std::to_string(seed));
-  if (generations > 0) o.settings.push_back("evolution.generations=" + std::to_string(generations));
-
+  int rc = kExitOk;
+  if (!ParseArgs(argv, &o, &rc)) return rc;
   const bool resuming = !o.resume.empty();
   std::string dir = resuming ? o.resume : o.out;
   std::string file = resuming ? o.resume + "/experiment.json" : o.experiment;
@@ -108,8 +116,10 @@ int RunRun(const Args& argv) {
   if (resuming) {
     if (!ResumeFromLastSnapshot("run", run.get(), dir)) return kExitBadInput;
   } else {
-    if (PathExists(dir + "/experiment.json"))
-      return args.Error("'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
+    if (PathExists(dir + "/experiment.json")) {
+      PrintError("run", "'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
+      return kExitBadInput;
+    }
     if (!MakeRunFolder("run", dir)) return kExitFailure;
     run->Start();
   }

@@ -27,54 +27,74 @@ bool ParsePose(const std::string& text, double* x, double* y, double* h) {
   return std::sscanf(text.c_str(), "%lf,%lf,%lf%c", x, y, h, &tail) == 3;
 }
 
-}  // namespace
-
-int RunSensors(const Args& argv) {
-  ArgReader args("sensors", argv);
-  std::string worldPath, pose;
+struct Options {
+  std::string world;
   int robot = 0;
+  bool posed = false;    // --pose given
+  double x = 0, y = 0, heading = 0;
   std::uint64_t seed = 1;
   bool json = false, noNoise = false;
+};
+
+bool ParseArgs(const Args& argv, Options* o, int* rc) {
+  ArgReader args("sensors", argv);
+  std::string pose;
+  *rc = kExitOk;
   while (args.Next()) {
-    if (args.Help(kHelp)) return kExitOk;
-    if (args.Flag("--json")) json = true;
-    else if (args.Flag("--no-noise")) noNoise = true;
-    else if (args.Value("--world", &worldPath) || args.Value("--robot", &robot, 0, 1000000) ||
-             args.Value("--pose", &pose) || args.Value("--seed", &seed)) {
+    if (args.Help(kHelp)) return false;
+    if (args.Flag("--json")) o->json = true;
+    else if (args.Flag("--no-noise")) o->noNoise = true;
+    else if (args.Value("--world", &o->world) || args.Value("--robot", &o->robot, 0, 1000000) ||
+             args.Value("--pose", &pose) || args.Value("--seed", &o->seed)) {
     } else {
-      return args.Unknown();
+      *rc = args.Unknown();
+      return false;
     }
   }
-  if (args.Failed()) return kExitBadInput;
-  if (worldPath.empty()) return args.Error("--world is required");
-  sim::WorldDef def;
-  if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
-  if (noNoise) def = sim::WithoutNoise(def);
-  if (def.robots.empty()) def.robots.push_back({});
-  if (robot >= static_cast<int>(def.robots.size()))
-    return args.Error("--robot " + std::to_string(robot) + ": the world has " + std::to_string(def.robots.size()) +
-                      " robot(s)");
-  sim::World world(def, seed);
-  sim::RobotId id = world.RobotAt(static_cast<std::size_t>(robot));
-  if (!pose.empty()) {
-    double x, y, h;
-    if (!ParsePose(pose, &x, &y, &h)) return args.Error("--pose: expected X,Y,HEADING, found '" + pose + "'");
-    world.SetRobotPose(id, {x, y}, h);
-  }
-  const sim::SensorReadings& s = world.Robot(id).sensors;
-  if (json) {
+  o->posed = !pose.empty();
+  if (args.Failed()) *rc = kExitBadInput;
+  else if (o->world.empty()) *rc = args.Error("--world is required");
+  else if (o->posed && !ParsePose(pose, &o->x, &o->y, &o->heading))
+    *rc = args.Error("--pose: expected X,Y,HEADING, found '" + pose + "'");
+  return *rc == kExitOk;
+}
+
+void PrintReadings(const Options& o, const sim::RobotState& r) {
+  const sim::SensorReadings& s = r.sensors;
+  if (o.json) {
     base::Json j = {{"ir", base::Json::array()}, {"light", base::Json::array()}};
     for (int i = 0; i < sim::kSensorCount; ++i) {
       j["ir"].push_back(s.ir[i]);
       j["light"].push_back(s.light[i]);
     }
     std::printf("%s\n", j.dump().c_str());
-    return kExitOk;
+    return;
   }
-  const sim::Pose& p = world.Robot(id).pose;
-  std::printf("robot %d at (%.1f, %.1f) heading %.1f deg\n", robot, p.pos.x, p.pos.y, p.heading * base::kRadToDeg);
+  const sim::Pose& p = r.pose;
+  std::printf("robot %d at (%.1f, %.1f) heading %.1f deg\n", o.robot, p.pos.x, p.pos.y, p.heading * base::kRadToDeg);
   std::printf("sensor  ir     light\n");
   for (int i = 0; i < sim::kSensorCount; ++i) std::printf("s%d/l%d   %-6d %d\n", i, i, s.ir[i], s.light[i]);
+}
+
+}  // namespace
+
+int RunSensors(const Args& argv) {
+  Options o;
+  int rc = kExitOk;
+  if (!ParseArgs(argv, &o, &rc)) return rc;
+  sim::WorldDef def;
+  if (!LoadWorldFile(o.world, &def)) return kExitBadInput;
+  if (o.noNoise) def = sim::WithoutNoise(def);
+  if (def.robots.empty()) def.robots.push_back({});
+  if (o.robot >= static_cast<int>(def.robots.size())) {
+    PrintError("sensors", "--robot " + std::to_string(o.robot) + ": the world has " +
+                              std::to_string(def.robots.size()) + " robot(s)");
+    return kExitBadInput;
+  }
+  sim::World world(def, o.seed);
+  sim::RobotId id = world.RobotAt(static_cast<std::size_t>(o.robot));
+  if (o.posed) world.SetRobotPose(id, {o.x, o.y}, o.heading);
+  PrintReadings(o, world.Robot(id));
   return kExitOk;
 }
 

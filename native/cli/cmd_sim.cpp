@@ -35,47 +35,64 @@ class TraceWriter final : public sim::StepObserver {
   std::string text_;
 };
 
-}  // namespace
-
-int RunSim(const Args& argv) {
-  ArgReader args("sim", argv);
-  std::string worldPath, controllerSpec = "braitenberg", tracePath;
+struct Options {
+  std::string world, controller = "braitenberg", trace;
   long long steps = 20000;
   std::uint64_t seed = 1;
   bool json = false;
-  while (args.Next()) {
-    if (args.Help(kHelp)) return kExitOk;
-    if (args.Flag("--json")) json = true;
-    else if (args.Value("--world", &worldPath) || args.Value("--controller", &controllerSpec) ||
-             args.Value("--steps", &steps, 0, 1000000000LL) || args.Value("--seed", &seed) ||
-             args.Value("--trace", &tracePath)) {
-    } else {
-      return args.Unknown();
-    }
-  }
-  if (args.Failed()) return kExitBadInput;
-  if (worldPath.empty()) worldPath = FindAsset("worlds/default.json");
-  if (worldPath.empty()) return args.Error("no --world given and assets/worlds/default.json not found");
+};
 
-  sim::WorldDef def;
-  if (!LoadWorldFile(worldPath, &def)) return kExitBadInput;
-  sim::World world(def, seed);
-  std::vector<std::unique_ptr<sim::Controller>> controllers;
-  for (std::size_t i = 0; i < world.RobotCount(); ++i) {
-    std::string error;
-    controllers.push_back(sim::MakeBuiltinController(controllerSpec, &error));
-    if (!controllers.back()) return args.Error(error);
-  }
-  TraceWriter trace;
-  sim::SimSummary summary = sim::RunSimulation(world, controllers, steps, tracePath.empty() ? nullptr : &trace);
-  if (!tracePath.empty()) {
-    std::string error;
-    if (!WriteFileAtomic(tracePath, trace.Text(), &error)) {
-      PrintError("sim", error);
-      return kExitFailure;
+bool ParseArgs(const Args& argv, Options* o, int* rc) {
+  ArgReader args("sim", argv);
+  *rc = kExitOk;
+  while (args.Next()) {
+    if (args.Help(kHelp)) return false;
+    if (args.Flag("--json")) o->json = true;
+    else if (args.Value("--world", &o->world) || args.Value("--controller", &o->controller) ||
+             args.Value("--steps", &o->steps, 0, 1000000000LL) || args.Value("--seed", &o->seed) ||
+             args.Value("--trace", &o->trace)) {
+    } else {
+      *rc = args.Unknown();
+      return false;
     }
   }
-  if (json) std::printf("%s\n", sim::SummaryToJson(summary).dump().c_str());
+  if (args.Failed()) *rc = kExitBadInput;
+  else if (o->world.empty() && (o->world = FindAsset("worlds/default.json")).empty())
+    *rc = args.Error("no --world given and assets/worlds/default.json not found");
+  return *rc == kExitOk;
+}
+
+// One built-in controller per robot; false (reported) for a bad spec.
+bool MakeControllers(const Options& o, std::size_t robots, std::vector<std::unique_ptr<sim::Controller>>* out) {
+  for (std::size_t i = 0; i < robots; ++i) {
+    std::string error;
+    out->push_back(sim::MakeBuiltinController(o.controller, &error));
+    if (out->back()) continue;
+    PrintError("sim", error);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int RunSim(const Args& argv) {
+  Options o;
+  int rc = kExitOk;
+  if (!ParseArgs(argv, &o, &rc)) return rc;
+  sim::WorldDef def;
+  if (!LoadWorldFile(o.world, &def)) return kExitBadInput;
+  sim::World world(def, o.seed);
+  std::vector<std::unique_ptr<sim::Controller>> controllers;
+  if (!MakeControllers(o, world.RobotCount(), &controllers)) return kExitBadInput;
+  TraceWriter trace;
+  sim::SimSummary summary = sim::RunSimulation(world, controllers, o.steps, o.trace.empty() ? nullptr : &trace);
+  std::string error;
+  if (!o.trace.empty() && !WriteFileAtomic(o.trace, trace.Text(), &error)) {
+    PrintError("sim", error);
+    return kExitFailure;
+  }
+  if (o.json) std::printf("%s\n", sim::SummaryToJson(summary).dump().c_str());
   else std::fputs(sim::SummaryToText(summary).c_str(), stdout);
   return kExitOk;
 }

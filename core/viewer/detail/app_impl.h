@@ -21,7 +21,7 @@ namespace kgp::viewer {
 /// "Watch the best": a champion driving alone in a copy of the world.
 struct Watch {
   std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::Controller> controller;
+  std::vector<std::unique_ptr<sim::Controller>> controllers;  ///< the champion, driving robot 0
   WorldView view;
   std::string program;
   int generation = 0;
