@@ -18,7 +18,7 @@ option(KGP_BUILD_VIEWER "Build the Dear ImGui viewer (web app with Emscripten, k
 
 set(KGP_THIRD_PARTY_DIR "${CMAKE_SOURCE_DIR}/third_party" CACHE PATH "Unpacked Debian source packages")
 
-# Determinism (DESIGN.md section 4): no FMA contraction, no fast-math, anywhere, for every target
+# Determinism (docs/simulator.md, "Determinism"): no FMA contraction, no fast-math, anywhere, for every target
 # including Box2D. -fno-math-errno lets sqrt compile to the IEEE instruction everywhere.
 add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno)
 if(KGP_ENABLE_ASSERTS)

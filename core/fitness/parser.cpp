@@ -1,3 +1,7 @@
+// The Pratt parser of the fitness language (detail/parser.h), in one file on purpose: the rule
+// table and the handlers it points at are one unit — each handler's grammar rule is written
+// above it — and splitting them would scatter the grammar. Sections: statements,
+// expressions, nodes, tokens and diagnostics.
 #include "core/fitness/detail/parser.h"
 
 #include <iterator>

@@ -1,4 +1,4 @@
-// Population entropy (DESIGN.md §6): the diversity of a population's standardised fitness,
+// Population entropy (docs/evolution.md): the diversity of a population's standardised fitness,
 // which the statistics record every generation and ARL's epochs watch.
 #ifndef KGP_GP_ENTROPY_H
 #define KGP_GP_ENTROPY_H

@@ -30,7 +30,7 @@ struct ProgramOutputs {
   std::int32_t m1 = 0, m2 = 0;
 };
 
-/// Size measures of one individual (DESIGN.md §6).
+/// Size measures of one individual (docs/gp-methods.md, "Complexity").
 struct Complexity {
   double size = 0;        ///< nodes (trees, counting a call as one) or instructions (linear)
   double structural = 0;  ///< size + sizes of the distinct functions reachable from it

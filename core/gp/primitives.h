@@ -1,4 +1,4 @@
-// The primitives of the tree methods and their total integer semantics (DESIGN.md §6, paper
+// The primitives of the tree methods and their total integer semantics (docs/gp-methods.md, paper
 // Table 3.1).
 //
 // Every value is an int32 and every operation is defined for every input, identically on every

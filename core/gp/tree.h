@@ -1,4 +1,4 @@
-// Tree genomes as flat postfix arrays (STYLE.md §6), their evaluator and their validator.
+// Tree genomes as flat postfix arrays, their evaluator and their validator.
 //
 // A Tree is a std::vector<Node> in postfix order: every node follows its children, the root is
 // the last node, and the subtree rooted at node i is the contiguous range

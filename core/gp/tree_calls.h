@@ -1,6 +1,6 @@
 // Trees that call functions (ADF, Module Acquisition, ARL): expanding a call into its body,
 // inlining a function everywhere, renumbering calls, finding the functions a program reaches,
-// and the complexity measures of DESIGN.md §6.
+// and the complexity measures of docs/gp-methods.md, "Complexity".
 //
 // A call node's arguments are the `arity` subtrees just before it; the body reads them as
 // ARG0..ARG<arity−1>. The evaluator computes every argument once, then the body, so the work

@@ -1,4 +1,4 @@
-// The Khepera I's sensors: layout (K-Team numbering) and response models (DESIGN.md §5).
+// The Khepera I's sensors: layout (K-Team numbering) and response models (docs/simulator.md).
 #ifndef KGP_SIM_KHEPERA_H
 #define KGP_SIM_KHEPERA_H
 

@@ -1,4 +1,4 @@
-// Definitions of a world: plain structs with real defaults (the values of DESIGN.md §5), from
+// Definitions of a world: plain structs with real defaults (the values of docs/simulator.md), from
 // which sim::World is built and into which it can be saved. World files (world/1) hold only
 // what differs from these defaults.
 #ifndef KGP_SIM_WORLD_DEF_H
