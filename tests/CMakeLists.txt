@@ -18,6 +18,12 @@ add_test(NAME cli.kgp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $
 add_test(NAME cli.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
 add_test(NAME cli.batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
 if(NOT EMSCRIPTEN)
+  # Signals and SIGKILL at many moments, inside file writes too (native: node runs kgp.js
+  # without POSIX signal semantics).
+  add_test(NAME cli.interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_test.sh ${CMAKE_SOURCE_DIR} ${KGP_CLI_COMMAND})
+  set_tests_properties(cli.interrupt PROPERTIES TIMEOUT 600)
+endif()
+if(NOT EMSCRIPTEN)
   # Starts a single-node Slurm on localhost (as root), submits a small array, compares its
   # outputs with a local kgp batch and stops every daemon it started.
   add_test(NAME slurm.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:kgp>)

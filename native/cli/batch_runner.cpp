@@ -12,6 +12,7 @@
 #include "core/exp/experiment.h"
 #include "core/exp/run.h"
 #include "native/cli/cli_common.h"
+#include "native/cli/file_output.h"
 #include "native/cli/progress.h"
 #include "native/cli/run_folder.h"
 

@@ -147,30 +147,6 @@ bool ReadInput(std::string_view command, const std::string& path, std::string* c
   return false;
 }
 
-bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      *error = "cannot write '" + path + "': " + std::strerror(errno);
-      return false;
-    }
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      *error = "cannot write '" + path + "'";
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename onto '" + path + "': " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
 bool MakeDirectories(const std::string& path, std::string* error) {
   std::string partial;
   for (std::size_t i = 0; i <= path.size(); ++i) {

@@ -63,9 +63,6 @@ class ArgReader {
 bool ReadFile(const std::string& path, std::string* contents, std::string* error);
 /// ReadFile that reports a failure as "kgp COMMAND: ..." on stderr.
 bool ReadInput(std::string_view command, const std::string& path, std::string* contents);
-/// Writes via a temporary file in the same folder and a rename, so readers never see a
-/// half-written file; false with `error` set on failure.
-bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error);
 /// Creates a folder and its parents; false with `error` set on failure.
 bool MakeDirectories(const std::string& path, std::string* error);
 /// True if `path` exists (file or folder).

@@ -3,6 +3,7 @@
 
 #include "core/sim/world_file.h"
 #include "native/cli/cli_common.h"
+#include "native/cli/file_output.h"
 #include "native/cli/commands.h"
 
 namespace kgp::cli {

@@ -9,6 +9,7 @@
 #include "core/exp/batch.h"
 #include "core/exp/report.h"
 #include "native/cli/cli_common.h"
+#include "native/cli/file_output.h"
 #include "native/cli/commands.h"
 
 namespace kgp::cli {

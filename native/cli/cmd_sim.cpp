@@ -5,6 +5,7 @@
 #include "core/sim/sim_run.h"
 #include "core/sim/world.h"
 #include "native/cli/cli_common.h"
+#include "native/cli/file_output.h"
 #include "native/cli/commands.h"
 
 namespace kgp::cli {

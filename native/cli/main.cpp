@@ -5,6 +5,7 @@
 
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
+#include "native/cli/file_output.h"
 
 namespace {
 
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
     std::printf("kgp %s\n", kgp::cli::kKgpVersion);
     return kgp::cli::kExitOk;
   }
+  kgp::cli::InstallInterruptHandlers();  // an interruption never leaves a half-written file
   kgp::cli::Args args(argv + 2, argv + argc);
   for (const Command& c : kCommands)
     if (name == c.name) return c.run(args);

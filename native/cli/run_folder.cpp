@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "native/cli/cli_common.h"
+#include "native/cli/file_output.h"
 
 namespace kgp::cli {
 
@@ -55,13 +56,30 @@ bool WriteRunOutputs(std::string_view command, const exp::Run& run, const std::s
          WriteJsonFile(command, dir + "/best.json", run.BestController());
 }
 
+bool IsSnapshotName(const std::string& name) {
+  int generation = -1;
+  char tail = 0;
+  return std::sscanf(name.c_str(), "gen-%d.json%c", &generation, &tail) == 1 && generation >= 0 &&
+         name == SnapshotName(generation);
+}
+
+// The newest snapshot's file name ("" if there is none). Names sort by generation.
+std::string NewestSnapshot(const std::string& dir) {
+  std::string newest;
+  for (const std::string& name : ListDirectory(dir + "/snapshots"))
+    if (IsSnapshotName(name)) newest = name;
+  return newest;
+}
+
 bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::string& dir) {
-  std::vector<std::string> names = ListDirectory(dir + "/snapshots");
-  if (names.empty()) {
+  RemoveTemporaryFiles(dir);  // what a killed writer left: never an output
+  RemoveTemporaryFiles(dir + "/snapshots");
+  const std::string newest = NewestSnapshot(dir);
+  if (newest.empty()) {
     run->Start();  // interrupted before the first snapshot: start over
     return true;
   }
-  std::string path = dir + "/snapshots/" + names.back(), text;
+  std::string path = dir + "/snapshots/" + newest, text;
   base::Json snapshot;
   base::Diagnostics ds;
   if (!ReadInput(command, path, &text)) return false;

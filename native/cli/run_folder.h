@@ -20,6 +20,8 @@ namespace kgp::cli {
 
 /// "gen-000010.json": the snapshot written after generation 10.
 std::string SnapshotName(int generation);
+/// True if `name` is exactly a SnapshotName (temporaries and other files are not snapshots).
+bool IsSnapshotName(const std::string& name);
 
 /// Writes `j` (canonical layout) to `path` atomically; false after reporting the error.
 bool WriteJsonFile(std::string_view command, const std::string& path, const base::Json& j);
