@@ -191,6 +191,13 @@ bool ObjectReader::Number(std::string_view key, double* out, double min, double 
 }
 
 bool ObjectReader::Int(std::string_view key, int* out, int min, int max) {
+  std::int64_t v = *out;
+  if (!Int64(key, &v, min, max)) return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+bool ObjectReader::Int64(std::string_view key, std::int64_t* out, std::int64_t min, std::int64_t max) {
   const Json* v = Get(key);
   if (!v) return true;
   if (!v->is_number_integer()) {
@@ -198,14 +205,14 @@ bool ObjectReader::Int(std::string_view key, int* out, int min, int max) {
     return false;
   }
   bool inRange = v->is_number_unsigned()
-                     ? v->get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
+                     ? max >= 0 && v->get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
                            static_cast<std::int64_t>(v->get<std::uint64_t>()) >= min
                      : v->get<std::int64_t>() >= min && v->get<std::int64_t>() <= max;
   if (!inRange) {
     Error(key, "value " + v->dump() + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     return false;
   }
-  *out = static_cast<int>(v->get<std::int64_t>());
+  *out = v->get<std::int64_t>();
   return true;
 }
 

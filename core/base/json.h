@@ -8,6 +8,7 @@
 #ifndef KGP_BASE_JSON_H
 #define KGP_BASE_JSON_H
 
+#include <cstdint>
 #include <limits>
 #include <set>
 #include <string>
@@ -59,6 +60,8 @@ class ObjectReader {
               double max = std::numeric_limits<double>::max());
   bool Int(std::string_view key, int* out, int min = std::numeric_limits<int>::min(),
            int max = std::numeric_limits<int>::max());
+  /// Int for counts past int's range.
+  bool Int64(std::string_view key, std::int64_t* out, std::int64_t min, std::int64_t max);
   bool UInt64(std::string_view key, std::uint64_t* out);
   bool Bool(std::string_view key, bool* out);
   bool String(std::string_view key, std::string* out);

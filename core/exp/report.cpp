@@ -14,6 +14,7 @@
 #include <limits>
 #include <set>
 
+#include "core/base/assert.h"
 #include "core/exp/task.h"
 
 namespace kgp::exp {
@@ -21,17 +22,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct MetricColumn {
-  const char* column;  // stats.csv header name (and summary key)
-  const char* label;   // on the page
-};
-// ORDER: Metric
-constexpr MetricColumn kMetricColumns[] = {
-    {"best_fitness", "best fitness"}, {"avg_fitness", "average fitness"}, {"entropy", "entropy"},
-    {"avg_size", "average size"},     {"avg_sc", "average SC"},          {"avg_ec", "average EC"},
-};
-static_assert(sizeof kMetricColumns / sizeof kMetricColumns[0] == kMetricCount);
 
 // ORDER: Score
 constexpr const char* kScoreKeys[] = {"entropy_stability", "size_stability", "behavioural_performance"};
@@ -101,11 +91,11 @@ bool ParseHeader(std::string_view line, Columns* c, base::Diagnostics* errors) {
     else c->others.emplace_back(name);
     if (name == "behaviour") c->behaviour = static_cast<int>(i);
     for (int m = 0; m < kMetricCount; ++m)
-      if (name == kMetricColumns[m].column) c->metric[m] = static_cast<int>(i);
+      if (name == MetricColumn(Metric(m)).name) c->metric[m] = static_cast<int>(i);
   }
   std::string missing = c->generation < 0 ? "generation" : "";
   for (int m = 0; m < kMetricCount; ++m)
-    if (c->metric[m] < 0) missing += (missing.empty() ? "" : ", ") + std::string(kMetricColumns[m].column);
+    if (c->metric[m] < 0) missing += (missing.empty() ? "" : ", ") + std::string(MetricColumn(Metric(m)).name);
   if (missing.empty()) return true;
   errors->push_back(base::TextError(1, 1, "not a kgp stats.csv header: missing column(s) " + missing));
   return false;
@@ -136,7 +126,7 @@ bool ParseRow(std::string_view line, int lineNo, const Columns& c, int expected,
   for (int m = 0; m < kMetricCount; ++m) {
     const Field& v = f[static_cast<std::size_t>(c.metric[m])];
     if (!ParseDouble(v.text, &row->values[m])) {
-      errors->push_back(base::TextError(lineNo, v.column, std::string(kMetricColumns[m].column) + ": '" +
+      errors->push_back(base::TextError(lineNo, v.column, std::string(MetricColumn(Metric(m)).name) + ": '" +
                                                               std::string(v.text) + "' is not a number"));
       return false;
     }
@@ -258,8 +248,17 @@ bool ParseBatchSource(const base::Json& batchJson, ReportSource* out, base::Diag
 // [SECTION] statistics: quantiles, first occurrence, stability scores, ratings
 // ----------------------------------------------------------------------------------------------
 
-const char* MetricColumnName(Metric m) { return kMetricColumns[static_cast<int>(m)].column; }
-const char* MetricLabel(Metric m) { return kMetricColumns[static_cast<int>(m)].label; }
+const StatsColumn& MetricColumn(Metric m) {
+  static const std::array<const StatsColumn*, kMetricCount> kColumns = [] {
+    std::array<const StatsColumn*, kMetricCount> columns{};
+    for (int i = 0; i < kMetricCount; ++i) {
+      columns[static_cast<std::size_t>(i)] = FindStatsColumn(kMetricKeys[i]);
+      KGP_ASSERT(columns[static_cast<std::size_t>(i)] != nullptr);  // kMetricKeys names a statistics column
+    }
+    return columns;
+  }();
+  return *kColumns[static_cast<std::size_t>(m)];
+}
 const char* ScoreKey(Score s) { return kScoreKeys[static_cast<int>(s)]; }
 const char* ScoreLabel(Score s) { return kScoreLabels[static_cast<int>(s)]; }
 
@@ -711,6 +710,7 @@ std::string FirstOccurrenceChart(const Report& report, const std::string& task) 
 std::string BandChart(const Report& report, const std::string& task, Metric metric) {
   std::vector<const GroupSummary*> groups = GroupsOf(report, task);
   const int m = static_cast<int>(metric);
+  const std::string label = MetricColumn(metric).title;
   int generations = 1;
   double lo = kInf, hi = -kInf;
   for (const GroupSummary* g : groups) {
@@ -720,9 +720,9 @@ std::string BandChart(const Report& report, const std::string& task, Metric metr
         if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
   }
   Plot p{64, 30, 360, 190, NiceAxis(0, std::max(1, generations - 1), 6, true), NiceAxis(lo, hi, 5)};
-  std::string s = "<svg class=\"chart\" viewBox=\"0 0 440 264\" role=\"img\" aria-label=\"" +
-                  std::string(kMetricColumns[m].label) + " per generation\">";
-  s += SvgText(p.left, 18, std::string(kMetricColumns[m].label) + " (median, interquartile band)", "start", "title");
+  std::string s = "<svg class=\"chart\" viewBox=\"0 0 440 264\" role=\"img\" aria-label=\"" + label +
+                  " per generation\">";
+  s += SvgText(p.left, 18, label + " (median, interquartile band)", "start", "title");
   s += YAxis(p);
   // Very long runs: at most ~500 points per line.
   const int stride = generations > 500 ? (generations + 499) / 500 : 1;
@@ -836,7 +836,7 @@ std::string OccurrenceTable(const std::vector<const GroupSummary*>& groups) {
 
 std::string FinalTable(const std::vector<const GroupSummary*>& groups) {
   std::string s = "<table><tr><th class=\"l\">method</th><th>runs</th><th>generations</th>";
-  for (const MetricColumn& c : kMetricColumns) s += std::string("<th>") + c.label + "</th>";
+  for (int m = 0; m < kMetricCount; ++m) s += std::string("<th>") + MetricColumn(Metric(m)).title + "</th>";
   s += "</tr>";
   for (const GroupSummary* g : groups) {
     s += "<tr><td class=\"l\">" + Escape(MethodTitle(g->method)) + "</td><td>" + std::to_string(g->runs) + "</td><td>" +

@@ -18,21 +18,30 @@
 
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/exp/stats.h"
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
 
 inline constexpr const char* kReportKind = "report/1";
 
-/// The stats.csv columns a report reads. ORDER: kMetricColumns in report.cpp.
+/// The statistics columns a report summarises. ORDER: kMetricKeys.
 enum class Metric { kBestFitness, kAvgFitness, kEntropy, kAvgSize, kAvgSc, kAvgEc, kCount };
 inline constexpr int kMetricCount = static_cast<int>(Metric::kCount);
+/// Each metric's column in exp::StatsColumns() (tests/exp/report_test.cpp checks they exist).
+/// ORDER: Metric.
+inline constexpr const char* kMetricKeys[] = {"best_fitness", "avg_fitness", "entropy", "avg_size", "avg_sc", "avg_ec"};
+static_assert(std::size(kMetricKeys) == kMetricCount);
+/// A metric's statistics column: its name is the stats.csv column and the summary key
+/// ("avg_sc"), its title the page's label ("average SC").
+const StatsColumn& MetricColumn(Metric m);
 
 /// One generation of a run: the metrics (NaN where the file says nan) and the champion's
 /// behaviour type (0 = not classified in this generation, else 1, 2 or 3).
@@ -114,9 +123,6 @@ const char* RatingName(Rating r);
 using Score = gp::Criterion;
 inline constexpr int kScoreCount = gp::kCriterionCount;
 
-/// A metric's stats.csv column and summary key ("avg_sc") and its label ("average SC").
-const char* MetricColumnName(Metric m);
-const char* MetricLabel(Metric m);
 /// A score's summary key ("size_stability") and label ("size stability").
 const char* ScoreKey(Score s);
 const char* ScoreLabel(Score s);

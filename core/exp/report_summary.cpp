@@ -31,7 +31,7 @@ std::string ReportSummaryCsv(const Report& report) {
   std::string s = "task,method,runs,generations,behaviour_known";
   for (const char* t : {"type2", "type3"})
     for (const char* c : {"reached", "never", "min", "mean", "max"}) s += std::string(",") + t + "_" + c;
-  for (int m = 0; m < kMetricCount; ++m) s += std::string(",final_") + MetricColumnName(Metric(m)) + "_mean";
+  for (int m = 0; m < kMetricCount; ++m) s += std::string(",final_") + MetricColumn(Metric(m)).name + "_mean";
   for (int k = 0; k < kScoreCount; ++k) {
     const std::string key = ScoreKey(Score(k));
     s += "," + key + "," + key + "_ratio," + key + "_rating";
@@ -55,8 +55,8 @@ base::Json ReportSummaryJson(const Report& report, std::string_view version) {
   for (const GroupSummary& g : report.groups) {
     base::Json finals = base::Json::object(), bands = base::Json::object(), scores = base::Json::object();
     for (int m = 0; m < kMetricCount; ++m) {
-      finals[MetricColumnName(Metric(m))] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
-      bands[MetricColumnName(Metric(m))] = {
+      finals[MetricColumn(Metric(m)).name] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
+      bands[MetricColumn(Metric(m)).name] = {
           {"q1", NumArray(g.bands[m].q1)}, {"median", NumArray(g.bands[m].median)}, {"q3", NumArray(g.bands[m].q3)}};
     }
     for (int k = 0; k < kScoreCount; ++k)
@@ -209,7 +209,7 @@ bool ReadGroup(SummaryReader& r, const base::Json& g, const std::string& at, Gro
     out->seeds.push_back((*seeds)[i].get<std::uint64_t>());
   }
   for (int m = 0; m < kMetricCount; ++m) {
-    const char* name = MetricColumnName(Metric(m));
+    const char* name = MetricColumn(Metric(m)).name;
     const std::string bandAt = base::JoinPath(at, "bands"), finalAt = base::JoinPath(at, "final");
     const base::Json* band = r.Member(*bands, bandAt, name, "an object");
     const base::Json* last = r.Member(*finals, finalAt, name, "an object");

@@ -60,7 +60,7 @@ void DrawCompare(App& app, App::Impl& m) {
 namespace {
 
 void OverlayPlot(App::Impl& m, const char* title, const char* column) {
-  const int c = StatsColumnIndex(column);
+  const int c = exp::StatsColumnIndex(column);
   std::vector<PlotSeries> lines;
   std::vector<std::string> labels;
   labels.reserve(m.compareRuns.size());

@@ -374,15 +374,29 @@ void DrawInspector(App& app, App::Impl& m) {
 
 namespace {
 
-void PlotColumns(const StatsSeries& series, const char* title, std::initializer_list<const char*> names) {
+// One plot of the columns `names` (exp::StatsColumns() names), legends from the table.
+void PlotColumns(const StatsSeries& series, const char* title, const std::vector<const char*>& names) {
   std::vector<PlotSeries> lines;
   int colour = 0;
   for (const char* name : names) {
-    const int c = StatsColumnIndex(name);
+    const int c = exp::StatsColumnIndex(name);
     const std::vector<double>& v = series.Column(c);
-    lines.push_back({StatsColumns()[static_cast<std::size_t>(c)].label, v.data(), v.size(), SeriesColor(colour++)});
+    lines.push_back({exp::StatsColumns()[static_cast<std::size_t>(c)].label, v.data(), v.size(), SeriesColor(colour++)});
   }
   Plot(title, title, lines.data(), static_cast<int>(lines.size()), ImVec2(-1, ImGui::GetFontSize() * 10));
+}
+
+// Columns drawn together, always; every other column gets a plot of its own once it is used.
+struct PlotGroup {
+  const char* title;
+  std::vector<const char*> names;
+};
+const std::vector<PlotGroup>& PlotGroups() {
+  static const std::vector<PlotGroup> kGroups = {{"Fitness", {"best_fitness", "avg_fitness"}},
+                                                 {"Entropy", {"entropy"}},
+                                                 {"Program size", {"avg_size", "avg_sc", "avg_ec"}},
+                                                 {"Collisions", {"collisions"}}};
+  return kGroups;
 }
 
 }  // namespace
@@ -400,16 +414,16 @@ void DrawPlots(App& app, App::Impl& m) {
 }
 
 void DrawStatsPlots(const StatsSeries& series) {
-  PlotColumns(series, "Fitness", {"best_fitness", "avg_fitness"});
-  PlotColumns(series, "Entropy", {"entropy"});
-  PlotColumns(series, "Program size", {"avg_size", "avg_sc", "avg_ec"});
-  PlotColumns(series, "Collisions", {"collisions"});
-  for (const char* name : {"adf_count", "modules", "function_set", "epochs", "rescues", "nonfinite", "behaviour"}) {
-    const int c = StatsColumnIndex(name);
-    if (series.Used(c)) PlotColumns(series, StatsColumns()[static_cast<std::size_t>(c)].label, {name});
+  const std::vector<exp::StatsColumn>& columns = exp::StatsColumns();
+  std::vector<bool> grouped(columns.size(), false);
+  for (const PlotGroup& g : PlotGroups()) {
+    PlotColumns(series, g.title, g.names);
+    for (const char* name : g.names) grouped[static_cast<std::size_t>(exp::StatsColumnIndex(name))] = true;
   }
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    if (!grouped[c] && series.Used(static_cast<int>(c))) PlotColumns(series, columns[c].label, {columns[c].name});
   if (ImGui::CollapsingHeader("What the columns mean"))
-    for (const StatsColumn& c : StatsColumns()) ImGui::BulletText("%s: %s", c.label, c.tooltip);
+    for (const exp::StatsColumn& c : columns) ImGui::BulletText("%s: %s", c.label, c.tooltip);
 }
 
 // --- Results --------------------------------------------------------------------------------

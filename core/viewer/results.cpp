@@ -183,8 +183,9 @@ void Results::DrawTask(const std::string& task) {
       lines.push_back({g->method.c_str(), b.median.data(), b.median.size(), MethodColor(g->method, colour), b.q1.data(),
                        b.q3.data()});
     }
-    const std::string title = std::string(exp::MetricLabel(metric)) + " (median, interquartile band)";
-    Plot(exp::MetricColumnName(metric), title.c_str(), lines.data(), static_cast<int>(lines.size()),
+    const exp::StatsColumn& column = exp::MetricColumn(metric);
+    const std::string title = std::string(column.title) + " (median, interquartile band)";
+    Plot(column.name, title.c_str(), lines.data(), static_cast<int>(lines.size()),
          ImVec2(-1, ImGui::GetFontSize() * 11));
   }
 }
@@ -221,8 +222,8 @@ std::string Results::StateJson() const {
   base::Json j = {{"kind", kinds[static_cast<int>(kind_)]}, {"file", file_}};
   if (kind_ == ResultsKind::kRunStats) {
     base::Json columns = base::Json::array();
-    for (std::size_t c = 0; c < StatsColumns().size(); ++c)
-      if (stats_.Used(static_cast<int>(c))) columns.push_back(StatsColumns()[c].name);
+    for (std::size_t c = 0; c < exp::StatsColumns().size(); ++c)
+      if (stats_.Used(static_cast<int>(c))) columns.push_back(exp::StatsColumns()[c].name);
     j["generations"] = stats_.Rows();
     j["columns"] = columns;
   } else if (kind_ == ResultsKind::kSummary) {

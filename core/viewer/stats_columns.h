@@ -1,7 +1,6 @@
-// The statistics columns the viewer plots (every column of stats.csv but the generation), as a
-// table — name, label, tooltip, accessor — and per-column series kept in step with a run's
-// history (rows are appended as generations finish; a shorter history starts again) or read
-// from a stats.csv.
+// One series per statistics column (exp::StatsColumns(), indexed alike) kept in step with a
+// run's history (rows are appended as generations finish; a shorter history starts again) or
+// read from a stats.csv. The columns' names, labels and tooltips are exp's table.
 #ifndef KGP_VIEWER_STATS_COLUMNS_H
 #define KGP_VIEWER_STATS_COLUMNS_H
 
@@ -12,18 +11,6 @@
 
 namespace kgp::viewer {
 
-struct StatsColumn {
-  const char* name;     ///< the stats.csv column
-  const char* label;    ///< short legend text
-  const char* tooltip;  ///< the concept in a sentence
-  double (*get)(const exp::Stats&);
-};
-
-/// ORDER: the columns of exp::StatsCsvHeader() after "generation".
-const std::vector<StatsColumn>& StatsColumns();
-/// Index of the column called `name`, or -1.
-int StatsColumnIndex(const char* name);
-
 /// One series per column.
 class StatsSeries {
  public:
@@ -33,6 +20,7 @@ class StatsSeries {
   void Assign(const std::vector<std::string>& names, const std::vector<std::vector<double>>& values, std::size_t rows);
   /// Forgets every row (call when the run starts again).
   void Clear() { columns_.clear(), rows_ = 0; }
+  /// The series of exp::StatsColumns()[index].
   const std::vector<double>& Column(int index) const { return columns_[static_cast<std::size_t>(index)]; }
   std::size_t Rows() const { return rows_; }
   /// True if the column has a non-zero value (method-specific columns are hidden otherwise).

@@ -76,6 +76,22 @@ Report TwoByTwo() {
 
 }  // namespace
 
+TEST_CASE("report: every metric is a statistics column, named and labelled by the table", "[exp][report]") {
+  for (int m = 0; m < kMetricCount; ++m) {
+    INFO(kMetricKeys[m]);
+    const StatsColumn* c = FindStatsColumn(kMetricKeys[m]);
+    REQUIRE(c != nullptr);
+    CHECK(&MetricColumn(Metric(m)) == c);
+  }
+  CHECK(std::string(MetricColumn(Metric::kAvgSc).title) == "average SC");
+  CHECK(std::string(MetricColumn(Metric::kBestFitness).name) == "best_fitness");
+  // The stats.csv a run writes has every column a report reads.
+  RunStats stats;
+  base::Diagnostics ds;
+  REQUIRE(ParseStatsCsv(StatsCsvHeader() + StatsCsvRow(Stats()), &stats, &ds));
+  CHECK(stats.hasBehaviour);
+}
+
 TEST_CASE("report: first Type 2 and Type 3 generations, with never-reached seeds counted", "[exp][report]") {
   Report report = TwoByTwo();
   REQUIRE(report.groups.size() == 2);

@@ -52,20 +52,21 @@ TEST_CASE("tick labels carry the decimals the step needs", "[viewer]") {
   CHECK(hi > 3);
 }
 
-TEST_CASE("the statistics table lists every stats.csv column", "[viewer]") {
-  std::string header = exp::StatsCsvHeader();
-  std::string expected = "generation";
-  for (const viewer::StatsColumn& c : viewer::StatsColumns()) expected += std::string(",") + c.name;
-  CHECK(expected + "\n" == header);
+TEST_CASE("the statistics series follow exp's columns", "[viewer]") {
   exp::Stats s;
   s.entropy = 1.5;
   s.collisions = 7;
   viewer::StatsSeries series;
   series.Sync({s, s});
   CHECK(series.Rows() == 2);
-  CHECK(series.Column(viewer::StatsColumnIndex("entropy"))[1] == 1.5);
-  CHECK(series.Column(viewer::StatsColumnIndex("collisions"))[0] == 7);
-  CHECK_FALSE(series.Used(viewer::StatsColumnIndex("epochs")));
+  CHECK(series.Column(exp::StatsColumnIndex("entropy"))[1] == 1.5);
+  CHECK(series.Column(exp::StatsColumnIndex("collisions"))[0] == 7);
+  CHECK_FALSE(series.Used(exp::StatsColumnIndex("epochs")));
+  // From a stats.csv's columns: those it lacks are zeros, unknown ones are ignored.
+  series.Assign({"avg_sc", "future_column"}, {{4, 5, 6}, {1, 1, 1}}, 3);
+  CHECK(series.Rows() == 3);
+  CHECK(series.Column(exp::StatsColumnIndex("avg_sc"))[2] == 6);
+  CHECK_FALSE(series.Used(exp::StatsColumnIndex("entropy")));
 }
 
 TEST_CASE("a session sliced like the viewer gives the same statistics as whole generations", "[viewer]") {
