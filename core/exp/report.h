@@ -3,8 +3,7 @@
 // (section 3.6–3.7: first Type 2 / Type 3 generations, entropy and complexity curves, Table 3.3)
 // with data. Definitions and rating rules: docs/report.md.
 //
-// Pure functions from loaded text to summary and page text (summary.csv and summary.json in
-// report_summary.cpp); the shell reads the folders:
+// Pure functions from loaded text to summary and page text; the shell reads the folders:
 //
 //   ReportRun run;
 //   ParseRunInfo(experimentJsonText, &run.info, &errors);
@@ -13,6 +12,9 @@
 //   std::string html = ReportHtml(report, "0.1.0");
 //
 // Same inputs give the same bytes: no clock, no unordered containers, stable orders.
+// Implemented in report_read.cpp (stats.csv, experiment.json, batch.json), report_build.cpp
+// (statistics, ratings, BuildReport), report_html.cpp and report_svg.cpp (the page and its
+// charts) and report_summary.cpp (summary.csv and summary.json).
 #ifndef KGP_EXP_REPORT_H
 #define KGP_EXP_REPORT_H
 
@@ -97,7 +99,8 @@ struct ReportSource {
   std::vector<std::string> missing;   ///< "folder: why" for listed runs that are absent or unfinished
 };
 
-/// Reads batch.json's name, seeds and settings into `out` (the run list is exp::ParseBatchJson's).
+/// Reads batch.json's name, seeds and settings (each optional) into `out` (the run list is
+/// exp::ParseBatchJson's); false with errors by JSON path, and `out` unchanged, if one is malformed.
 bool ParseBatchSource(const base::Json& batchJson, ReportSource* out, base::Diagnostics* errors);
 
 /// Median and quartiles per generation over a group's seeds (linear interpolation between
@@ -119,7 +122,7 @@ using Rating = gp::Rating;
 const char* RatingName(Rating r);
 
 /// Table 3.3's three scores, one per criterion of the paper's table. ORDER: kScoreKeys in
-/// report.cpp.
+/// report_build.cpp.
 using Score = gp::Criterion;
 inline constexpr int kScoreCount = gp::kCriterionCount;
 

@@ -128,6 +128,11 @@ class SummaryReader {
     if (it == o.end()) return Fail(base::JoinPath(path, key), what), nullptr;
     return &*it;
   }
+  // The member `key` of `o`, or nullptr when it is absent (for optional keys).
+  const base::Json* Optional(const base::Json& o, const char* key) {
+    auto it = o.find(key);  // end() when `o` is not an object
+    return it == o.end() ? nullptr : &*it;
+  }
   bool String(const base::Json& o, const std::string& path, const char* key, std::string* out) {
     const base::Json* v = Member(o, path, key, "a string");
     if (!v) return false;
@@ -243,6 +248,41 @@ bool ReadOverallRow(SummaryReader& r, const base::Json& row, const std::string& 
   return true;
 }
 
+// sources (each's path, plan name, seeds and kind); optional.
+bool ReadSources(SummaryReader& r, const base::Json& doc, std::vector<ReportSource>* out) {
+  const base::Json* sources = r.Optional(doc, "sources");
+  if (!sources) return true;
+  if (!sources->is_array()) return r.Fail("/sources", "an array");
+  for (std::size_t i = 0; i < sources->size(); ++i) {
+    ReportSource src;
+    const base::Json& o = (*sources)[i];
+    const std::string at = base::JoinPath("/sources", i);
+    if (!r.String(o, at, "path", &src.path) || !r.String(o, at, "name", &src.planName) ||
+        !r.Int(o, at, "seeds", &src.seeds))
+      return false;
+    const base::Json* batch = r.Optional(o, "batch");
+    if (batch && !batch->is_boolean()) return r.Fail(base::JoinPath(at, "batch"), "true or false");
+    src.batch = batch && batch->get<bool>();
+    out->push_back(std::move(src));
+  }
+  return true;
+}
+
+// notes and the writer's version; both optional.
+bool ReadNotes(SummaryReader& r, const base::Json& doc, std::vector<std::string>* notes, std::string* version) {
+  if (const base::Json* n = r.Optional(doc, "notes")) {
+    if (!n->is_array()) return r.Fail("/notes", "an array of strings");
+    for (std::size_t i = 0; i < n->size(); ++i) {
+      if (!(*n)[i].is_string()) return r.Fail(base::JoinPath("/notes", i), "a string");
+      notes->push_back((*n)[i].get<std::string>());
+    }
+  }
+  const base::Json* v = r.Optional(doc, "version");
+  if (v && !v->is_string()) return r.Fail("/version", "a string");
+  *version = v ? v->get<std::string>() : "";
+  return true;
+}
+
 void AddInOrder(std::vector<std::string>* list, const std::string& name) {
   for (const std::string& s : *list)
     if (s == name) return;
@@ -281,20 +321,9 @@ bool ReadReportSummary(const base::Json& doc, Report* out, std::string* version,
     if (!ReadOverallRow(r, (*table)[i], base::JoinPath("/table_3_3", i), &row)) return false;
     report.overall.push_back(std::move(row));
   }
-  const base::Json* sources = doc.contains("sources") && doc["sources"].is_array() ? &doc["sources"] : nullptr;
-  for (std::size_t i = 0; sources && i < sources->size(); ++i) {
-    ReportSource src;
-    const base::Json& o = (*sources)[i];
-    const std::string at = base::JoinPath("/sources", i);
-    if (!r.String(o, at, "path", &src.path) || !r.String(o, at, "name", &src.planName) || !r.Int(o, at, "seeds", &src.seeds))
-      return false;
-    src.batch = o.contains("batch") && o["batch"] == true;
-    report.sources.push_back(std::move(src));
-  }
-  if (doc.contains("notes") && doc["notes"].is_array())
-    for (const base::Json& n : doc["notes"])
-      if (n.is_string()) report.notes.push_back(n.get<std::string>());
-  *version = doc.contains("version") && doc["version"].is_string() ? doc["version"].get<std::string>() : "";
+  std::string writer;
+  if (!ReadSources(r, doc, &report.sources) || !ReadNotes(r, doc, &report.notes, &writer)) return false;
+  *version = std::move(writer);
   *out = std::move(report);
   return true;
 }

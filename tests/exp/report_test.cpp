@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,51 @@ Report TwoByTwo() {
   source.listedRuns = 5;
   source.missing = {"obstacle_arl/seed-3: not run"};
   return BuildReport(runs, {source});
+}
+
+// `doc` with the value at each place (every member and element, at any depth, the document
+// itself too) replaced in turn by each of a few values of other types: what a damaged file holds.
+std::vector<base::Json> Damaged(const base::Json& doc) {
+  using Pointer = base::Json::json_pointer;
+  std::vector<Pointer> places;
+  std::function<void(const base::Json&, const Pointer&)> walk = [&](const base::Json& v, const Pointer& at) {
+    places.push_back(at);
+    if (v.is_object())
+      for (auto it = v.begin(); it != v.end(); ++it) walk(it.value(), at / it.key());
+    if (v.is_array())
+      for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], at / i);
+  };
+  walk(doc, Pointer());
+  const base::Json kinds[] = {nullptr, true, -1, 2.5, 1e300, 18446744073709551615u, "x",
+                              base::Json::array(), base::Json::array({1, "x"}), base::Json::object()};
+  std::vector<base::Json> out;
+  for (const Pointer& at : places)
+    for (const base::Json& kind : kinds) {
+      base::Json d = doc;
+      d[at] = kind;
+      out.push_back(std::move(d));
+    }
+  return out;
+}
+
+using Reader = std::function<bool(const base::Json& doc, base::Diagnostics* errors)>;
+
+// Runs `read` over every Damaged(doc): it must not throw, and a refusal must say why.
+void CheckDamagedRefused(const base::Json& doc, const Reader& read) {
+  for (const base::Json& d : Damaged(doc)) {
+    INFO(d.dump());
+    base::Diagnostics ds;
+    bool ok = true;
+    REQUIRE_NOTHROW(ok = read(d, &ds));
+    if (!ok) CHECK(!ds.empty());
+  }
+}
+
+// The one error of a refused document, as "path: message".
+std::string OnlyError(bool ok, const base::Diagnostics& ds) {
+  CHECK_FALSE(ok);
+  REQUIRE(ds.size() == 1);
+  return ds[0].path + ": " + ds[0].message;
 }
 
 }  // namespace
@@ -280,6 +326,67 @@ TEST_CASE("report: experiment.json gives task, method, seed and generations", "[
   CHECK(ds.back().path == "/evolution/classify_every");
 }
 
+TEST_CASE("report: a damaged experiment.json is refused with the JSON path of the problem", "[exp][report]") {
+  const base::Json good = base::Json::parse(R"({"kgp": "experiment/1", "name": "x", "seed": 1,
+      "method": {"name": "tree", "params": {}}, "task": {"behaviour": "wall"},
+      "evolution": {"generations": 5, "classify_every": 1}})");
+  auto error = [&](const char* pointer, const base::Json& value) {
+    base::Json doc = good;
+    doc[base::Json::json_pointer(pointer)] = value;
+    RunInfo info;
+    base::Diagnostics ds;
+    return OnlyError(ParseRunInfo(base::DumpJson(doc), &info, &ds), ds);
+  };
+  CHECK(error("", base::Json::array()).find("/kgp: ") == 0);
+  CHECK(error("/name", 3) == "/name: expected a string");
+  CHECK(error("/method", "tree") == "/method/name: expected a string");
+  CHECK(error("/task/behaviour", nullptr) == "/task/behaviour: expected a string");
+  CHECK(error("/seed", -1) == "/seed: expected a non-negative integer");
+  const std::string generations = "/evolution/generations: expected an integer in [1, 100000000]";
+  CHECK(error("/evolution", base::Json::array()) == generations);
+  CHECK(error("/evolution/generations", 1000000000000) == generations);
+  CHECK(error("/evolution/generations", 18446744073709551615u).find("/evolution/generations: ") == 0);
+  CHECK(error("/evolution/classify_every", "often").find("/evolution/classify_every: ") == 0);
+  CheckDamagedRefused(good, [](const base::Json& doc, base::Diagnostics* ds) {
+    RunInfo info;
+    return ParseRunInfo(base::DumpJson(doc), &info, ds);
+  });
+}
+
+TEST_CASE("report: batch.json gives the plan's name, seeds and settings, or a located error", "[exp][report]") {
+  const base::Json good = base::Json::parse(R"({"kgp": "batch/1", "name": "tiny", "seeds": 2,
+      "settings": ["evolution.generations=3"], "runs": []})");
+  ReportSource source;
+  source.path = "study";
+  base::Diagnostics ds;
+  REQUIRE(ParseBatchSource(good, &source, &ds));
+  CHECK(source.batch);
+  CHECK(source.planName == "tiny");
+  CHECK(source.seeds == 2);
+  CHECK(source.settings == std::vector<std::string>{"evolution.generations=3"});
+  auto error = [&](const char* pointer, const base::Json& value) {
+    base::Json doc = good;
+    doc[base::Json::json_pointer(pointer)] = value;
+    ReportSource out;
+    out.path = "kept";
+    base::Diagnostics errors;
+    const bool ok = ParseBatchSource(doc, &out, &errors);
+    CHECK(out.path == "kept");  // unchanged on failure
+    CHECK_FALSE(out.batch);
+    return OnlyError(ok, errors);
+  };
+  CHECK(error("", "x") == ": expected a batch/1 object");
+  CHECK(error("/name", 3) == "/name: expected a string");
+  CHECK(error("/seeds", "x") == "/seeds: expected an integer in [1, 100000]");
+  CHECK(error("/seeds", 1000000000000) == "/seeds: expected an integer in [1, 100000]");
+  CHECK(error("/settings", base::Json::object()) == "/settings: expected an array of strings");
+  CHECK(error("/settings/0", 1) == "/settings/0: expected a string");
+  CheckDamagedRefused(good, [](const base::Json& doc, base::Diagnostics* errors) {
+    ReportSource out;
+    return ParseBatchSource(doc, &out, errors);
+  });
+}
+
 TEST_CASE("report: the page says how often champions were classified", "[exp][report]") {
   ReportRun a = Run("obstacle", "tree", 1, Csv({1, 2}, {3, 4}, {2, 3}));
   ReportRun b = Run("obstacle", "tree", 2, Csv({1, 2}, {3, 4}, {2, 3}));
@@ -397,11 +504,30 @@ TEST_CASE("report: a damaged summary.json is refused with the JSON path of the p
   doc = good;
   doc["groups"][0].erase("first_type3");
   CHECK(error(doc).find("/groups/0/first_type3") != std::string::npos);
+  doc = good;
+  doc["sources"] = "x";
+  CHECK(error(doc) == "summary.json: /sources: expected an array");
+  doc = good;
+  doc["sources"][0]["batch"] = "yes";
+  CHECK(error(doc) == "summary.json: /sources/0/batch: expected true or false");
+  doc = good;
+  doc["notes"] = {1};
+  CHECK(error(doc) == "summary.json: /notes/0: expected a string");
+  doc = good;
+  doc["version"] = 3;
+  CHECK(error(doc) == "summary.json: /version: expected a string");
+  CHECK(error(base::Json::array()) == "summary.json: expected an object");
   Report out;
-  std::string version;
+  std::string version = "kept";
   base::Diagnostics ds;
   CHECK_FALSE(ParseReportSummary("{\"kgp\": ", &out, &version, &ds));
   CHECK(ds.size() == 1);
+  CHECK(version == "kept");
+  CheckDamagedRefused(good, [](const base::Json& d, base::Diagnostics* errors) {
+    Report report;
+    std::string writer;
+    return ReadReportSummary(d, &report, &writer, errors);
+  });
 }
 
 TEST_CASE("report: a run repeating task, method and seed is left out with a note", "[exp][report]") {
