@@ -3,8 +3,7 @@
 // (section 3.6–3.7: first Type 2 / Type 3 generations, entropy and complexity curves, Table 3.3)
 // with data. Definitions and rating rules: docs/report.md.
 //
-// Pure functions from loaded text to summary and page text (summary.csv and summary.json in
-// report_summary.cpp); the shell reads the folders:
+// Pure functions from loaded text to summary and page text; the shell reads the folders:
 //
 //   ReportRun run;
 //   ParseRunInfo(experimentJsonText, &run.info, &errors);
@@ -13,26 +12,38 @@
 //   std::string html = ReportHtml(report, "0.1.0");
 //
 // Same inputs give the same bytes: no clock, no unordered containers, stable orders.
+// Implemented in report_read.cpp (stats.csv, experiment.json, batch.json), report_build.cpp
+// (statistics, ratings, BuildReport), report_html.cpp and report_svg.cpp (the page and its
+// charts) and report_summary.cpp (summary.csv and summary.json).
 #ifndef KGP_EXP_REPORT_H
 #define KGP_EXP_REPORT_H
 
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/exp/stats.h"
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
 
 inline constexpr const char* kReportKind = "report/1";
 
-/// The stats.csv columns a report reads. ORDER: kMetricColumns in report.cpp.
+/// The statistics columns a report summarises. ORDER: kMetricKeys.
 enum class Metric { kBestFitness, kAvgFitness, kEntropy, kAvgSize, kAvgSc, kAvgEc, kCount };
 inline constexpr int kMetricCount = static_cast<int>(Metric::kCount);
+/// Each metric's column in exp::StatsColumns() (tests/exp/report_test.cpp checks they exist).
+/// ORDER: Metric.
+inline constexpr const char* kMetricKeys[] = {"best_fitness", "avg_fitness", "entropy", "avg_size", "avg_sc", "avg_ec"};
+static_assert(std::size(kMetricKeys) == kMetricCount);
+/// A metric's statistics column: its name is the stats.csv column and the summary key
+/// ("avg_sc"), its title the page's label ("average SC").
+const StatsColumn& MetricColumn(Metric m);
 
 /// One generation of a run: the metrics (NaN where the file says nan) and the champion's
 /// behaviour type (0 = not classified in this generation, else 1, 2 or 3).
@@ -88,7 +99,8 @@ struct ReportSource {
   std::vector<std::string> missing;   ///< "folder: why" for listed runs that are absent or unfinished
 };
 
-/// Reads batch.json's name, seeds and settings into `out` (the run list is exp::ParseBatchJson's).
+/// Reads batch.json's name, seeds and settings (each optional) into `out` (the run list is
+/// exp::ParseBatchJson's); false with errors by JSON path, and `out` unchanged, if one is malformed.
 bool ParseBatchSource(const base::Json& batchJson, ReportSource* out, base::Diagnostics* errors);
 
 /// Median and quartiles per generation over a group's seeds (linear interpolation between
@@ -110,13 +122,10 @@ using Rating = gp::Rating;
 const char* RatingName(Rating r);
 
 /// Table 3.3's three scores, one per criterion of the paper's table. ORDER: kScoreKeys in
-/// report.cpp.
+/// report_build.cpp.
 using Score = gp::Criterion;
 inline constexpr int kScoreCount = gp::kCriterionCount;
 
-/// A metric's stats.csv column and summary key ("avg_sc") and its label ("average SC").
-const char* MetricColumnName(Metric m);
-const char* MetricLabel(Metric m);
 /// A score's summary key ("size_stability") and label ("size stability").
 const char* ScoreKey(Score s);
 const char* ScoreLabel(Score s);

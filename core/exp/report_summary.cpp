@@ -31,7 +31,7 @@ std::string ReportSummaryCsv(const Report& report) {
   std::string s = "task,method,runs,generations,behaviour_known";
   for (const char* t : {"type2", "type3"})
     for (const char* c : {"reached", "never", "min", "mean", "max"}) s += std::string(",") + t + "_" + c;
-  for (int m = 0; m < kMetricCount; ++m) s += std::string(",final_") + MetricColumnName(Metric(m)) + "_mean";
+  for (int m = 0; m < kMetricCount; ++m) s += std::string(",final_") + MetricColumn(Metric(m)).name + "_mean";
   for (int k = 0; k < kScoreCount; ++k) {
     const std::string key = ScoreKey(Score(k));
     s += "," + key + "," + key + "_ratio," + key + "_rating";
@@ -55,8 +55,8 @@ base::Json ReportSummaryJson(const Report& report, std::string_view version) {
   for (const GroupSummary& g : report.groups) {
     base::Json finals = base::Json::object(), bands = base::Json::object(), scores = base::Json::object();
     for (int m = 0; m < kMetricCount; ++m) {
-      finals[MetricColumnName(Metric(m))] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
-      bands[MetricColumnName(Metric(m))] = {
+      finals[MetricColumn(Metric(m)).name] = {{"mean", JsonNum(g.finalMean[m])}, {"sd", JsonNum(g.finalSd[m])}};
+      bands[MetricColumn(Metric(m)).name] = {
           {"q1", NumArray(g.bands[m].q1)}, {"median", NumArray(g.bands[m].median)}, {"q3", NumArray(g.bands[m].q3)}};
     }
     for (int k = 0; k < kScoreCount; ++k)
@@ -127,6 +127,11 @@ class SummaryReader {
     auto it = o.find(key);
     if (it == o.end()) return Fail(base::JoinPath(path, key), what), nullptr;
     return &*it;
+  }
+  // The member `key` of `o`, or nullptr when it is absent (for optional keys).
+  const base::Json* Optional(const base::Json& o, const char* key) {
+    auto it = o.find(key);  // end() when `o` is not an object
+    return it == o.end() ? nullptr : &*it;
   }
   bool String(const base::Json& o, const std::string& path, const char* key, std::string* out) {
     const base::Json* v = Member(o, path, key, "a string");
@@ -209,7 +214,7 @@ bool ReadGroup(SummaryReader& r, const base::Json& g, const std::string& at, Gro
     out->seeds.push_back((*seeds)[i].get<std::uint64_t>());
   }
   for (int m = 0; m < kMetricCount; ++m) {
-    const char* name = MetricColumnName(Metric(m));
+    const char* name = MetricColumn(Metric(m)).name;
     const std::string bandAt = base::JoinPath(at, "bands"), finalAt = base::JoinPath(at, "final");
     const base::Json* band = r.Member(*bands, bandAt, name, "an object");
     const base::Json* last = r.Member(*finals, finalAt, name, "an object");
@@ -240,6 +245,41 @@ bool ReadOverallRow(SummaryReader& r, const base::Json& row, const std::string& 
     if (!score || !r.Number(*score, here, "ratio", &out->ratio[k]) || !r.Rated(*score, here, "rating", &out->rating[k]))
       return false;
   }
+  return true;
+}
+
+// sources (each's path, plan name, seeds and kind); optional.
+bool ReadSources(SummaryReader& r, const base::Json& doc, std::vector<ReportSource>* out) {
+  const base::Json* sources = r.Optional(doc, "sources");
+  if (!sources) return true;
+  if (!sources->is_array()) return r.Fail("/sources", "an array");
+  for (std::size_t i = 0; i < sources->size(); ++i) {
+    ReportSource src;
+    const base::Json& o = (*sources)[i];
+    const std::string at = base::JoinPath("/sources", i);
+    if (!r.String(o, at, "path", &src.path) || !r.String(o, at, "name", &src.planName) ||
+        !r.Int(o, at, "seeds", &src.seeds))
+      return false;
+    const base::Json* batch = r.Optional(o, "batch");
+    if (batch && !batch->is_boolean()) return r.Fail(base::JoinPath(at, "batch"), "true or false");
+    src.batch = batch && batch->get<bool>();
+    out->push_back(std::move(src));
+  }
+  return true;
+}
+
+// notes and the writer's version; both optional.
+bool ReadNotes(SummaryReader& r, const base::Json& doc, std::vector<std::string>* notes, std::string* version) {
+  if (const base::Json* n = r.Optional(doc, "notes")) {
+    if (!n->is_array()) return r.Fail("/notes", "an array of strings");
+    for (std::size_t i = 0; i < n->size(); ++i) {
+      if (!(*n)[i].is_string()) return r.Fail(base::JoinPath("/notes", i), "a string");
+      notes->push_back((*n)[i].get<std::string>());
+    }
+  }
+  const base::Json* v = r.Optional(doc, "version");
+  if (v && !v->is_string()) return r.Fail("/version", "a string");
+  *version = v ? v->get<std::string>() : "";
   return true;
 }
 
@@ -281,20 +321,9 @@ bool ReadReportSummary(const base::Json& doc, Report* out, std::string* version,
     if (!ReadOverallRow(r, (*table)[i], base::JoinPath("/table_3_3", i), &row)) return false;
     report.overall.push_back(std::move(row));
   }
-  const base::Json* sources = doc.contains("sources") && doc["sources"].is_array() ? &doc["sources"] : nullptr;
-  for (std::size_t i = 0; sources && i < sources->size(); ++i) {
-    ReportSource src;
-    const base::Json& o = (*sources)[i];
-    const std::string at = base::JoinPath("/sources", i);
-    if (!r.String(o, at, "path", &src.path) || !r.String(o, at, "name", &src.planName) || !r.Int(o, at, "seeds", &src.seeds))
-      return false;
-    src.batch = o.contains("batch") && o["batch"] == true;
-    report.sources.push_back(std::move(src));
-  }
-  if (doc.contains("notes") && doc["notes"].is_array())
-    for (const base::Json& n : doc["notes"])
-      if (n.is_string()) report.notes.push_back(n.get<std::string>());
-  *version = doc.contains("version") && doc["version"].is_string() ? doc["version"].get<std::string>() : "";
+  std::string writer;
+  if (!ReadSources(r, doc, &report.sources) || !ReadNotes(r, doc, &report.notes, &writer)) return false;
+  *version = std::move(writer);
   *out = std::move(report);
   return true;
 }
