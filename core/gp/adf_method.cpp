@@ -4,7 +4,6 @@
 
 #include "core/base/assert.h"
 #include "core/gp/detail/method_json.h"
-#include "core/gp/detail/population_io.h"
 #include "core/gp/detail/text_scanner.h"
 #include "core/gp/tree_calls.h"
 #include "core/gp/tree_text.h"
@@ -30,22 +29,16 @@ Tree& Branch(AdfProgram* program, int branch) {
 
 void ReadAdfKeys(base::ObjectReader* r, AdfParams* p) {
   ReadTreeParamKeys(r, &p->tree);
-  r->Int("adf_count", &p->adfCount, 1, kMaxAdfCount);
-  r->Int("adf_args", &p->adfArgs, 1, kMaxAdfArgs);
+  // The ADF limits default to the result branches' (the table read overrides them), an absent
+  // adf_init_depth to init_depth within adf_max_depth as read.
   p->adfMaxDepth = p->tree.maxDepth;
   p->adfMaxSize = p->tree.maxSize;
-  r->Int("adf_max_depth", &p->adfMaxDepth, 0, kMaxTreeDepth);
-  r->Int("adf_max_size", &p->adfMaxSize, 1, kMaxTreeNodes);
   p->adfInitDepth = std::min(p->tree.initDepth, p->adfMaxDepth);
-  r->Int("adf_init_depth", &p->adfInitDepth, 0, kMaxTreeDepth);
+  ReadParamTable(r, kAdfParamTable, p);
+  if (!r->Has("adf_init_depth")) p->adfInitDepth = std::min(p->tree.initDepth, p->adfMaxDepth);
   if (p->adfInitDepth > p->adfMaxDepth)
     r->Error("adf_init_depth", "adf_init_depth " + std::to_string(p->adfInitDepth) + " exceeds adf_max_depth " +
                                    std::to_string(p->adfMaxDepth));
-  std::string branches(BranchSelectionName(p->branchSelection));
-  r->Choice("branch_selection", &branches,
-            {BranchSelectionName(BranchSelection::kNodes), BranchSelectionName(BranchSelection::kUniform)});
-  p->branchSelection = branches == BranchSelectionName(BranchSelection::kUniform) ? BranchSelection::kUniform
-                                                                                   : BranchSelection::kNodes;
 }
 
 // --- Program text checks ----------------------------------------------------------------------
@@ -158,30 +151,23 @@ bool CheckDefinitions(std::string_view text, const AdfParams& p, base::Diagnosti
 }  // namespace
 
 std::string_view BranchSelectionName(BranchSelection selection) {
-  return selection == BranchSelection::kNodes ? "nodes" : "uniform";
+  return kBranchSelectionNames[static_cast<std::size_t>(selection)];
 }
 
-bool ReadAdfParams(const base::Json& json, const std::string& path, AdfParams* out, base::Diagnostics* errors) {
+bool ReadParams(const base::Json& json, const std::string& path, AdfParams* out, base::Diagnostics* errors) {
   AdfParams p;  // from the defaults, not from *out (see the header)
   if (!ReadParamsOver(json, path, ReadAdfKeys, &p, errors)) return false;
   *out = p;
   return true;
 }
 
-base::Json AdfParamsJson(const AdfParams& p) {
-  base::Json j = TreeParamsJson(p.tree);
-  j["adf_count"] = p.adfCount;
-  j["adf_args"] = p.adfArgs;
-  j["adf_init_depth"] = p.adfInitDepth;
-  j["adf_max_depth"] = p.adfMaxDepth;
-  j["adf_max_size"] = p.adfMaxSize;
-  j["branch_selection"] = std::string(BranchSelectionName(p.branchSelection));
-  return j;
+base::Json ParamsJson(const AdfParams& params) {
+  return ParamTableJson(kAdfParamTable, params, ParamsJson(params.tree));
 }
 
 std::string AdfName(int index) { return "ADF" + std::to_string(index); }
 
-AdfMethod::AdfMethod(const AdfParams& params) : params_(params) {
+AdfMethod::AdfMethod(const AdfParams& params) : PopulationMethod("adf", params) {
   const TreeParams& t = params.tree;
   KGP_ASSERT(t.initDepth <= t.maxDepth && t.mutationDepth <= t.maxDepth);
   KGP_ASSERT(t.maxSize >= 1 && t.maxSize <= kMaxTreeNodes && t.maxDepth <= kMaxTreeDepth);
@@ -192,13 +178,6 @@ AdfMethod::AdfMethod(const AdfParams& params) : params_(params) {
   adfAlphabet_.inputs = false;
   adfAlphabet_.args = params.adfArgs;
   for (int k = 0; k < params.adfCount; ++k) resultAlphabet_.calls.push_back({k, params.adfArgs});
-}
-
-void AdfMethod::Initialize(base::Rng& rng, int size) {
-  KGP_ASSERT(size >= 0);
-  population_.clear();
-  population_.reserve(static_cast<std::size_t>(size));
-  for (int i = 0; i < size; ++i) population_.push_back(RandomIndividual(rng));
 }
 
 AdfProgram AdfMethod::RandomIndividual(base::Rng& rng) const {
@@ -214,16 +193,12 @@ ProgramOutputs AdfMethod::Run(int index, const ProgramInputs& in) {
   return EvaluateProgram(p.program, in, &p.adfs);
 }
 
-void AdfMethod::Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext&) {
-  AdfProgram a = Individual(winnerA);
-  AdfProgram b = Individual(winnerB);
-  if (base::Bernoulli(rng, params_.tree.crossoverProbability)) Crossover(rng, &a, &b);
+void AdfMethod::Vary(base::Rng& rng, AdfProgram* a, AdfProgram* b) const {
+  if (base::Bernoulli(rng, params_.tree.crossoverProbability)) Crossover(rng, a, b);
   if (params_.tree.subtreeMutationProbability > 0) {
-    for (AdfProgram* child : {&a, &b})
+    for (AdfProgram* child : {a, b})
       if (base::Bernoulli(rng, params_.tree.subtreeMutationProbability)) Mutate(rng, child);
   }
-  population_[static_cast<std::size_t>(loserA)] = std::move(a);
-  population_[static_cast<std::size_t>(loserB)] = std::move(b);
 }
 
 int AdfMethod::PickBranch(base::Rng& rng, const AdfProgram& program) const {
@@ -286,35 +261,6 @@ bool AdfMethod::Parse(const std::string& text, AdfProgram* out, base::Diagnostic
   for (FunctionDefinition& f : parsed.functions) out->adfs.push_back(std::move(f.body));
   out->program = std::move(parsed.program);
   return true;
-}
-
-bool AdfMethod::SetProgramText(int index, const std::string& text, base::Diagnostics* errors) {
-  KGP_ASSERT(index >= 0 && index < PopulationSize());
-  return Parse(text, &population_[static_cast<std::size_t>(index)], errors);
-}
-
-base::Json AdfMethod::Save() const {
-  std::vector<std::string> texts;
-  for (int i = 0; i < PopulationSize(); ++i) texts.push_back(ProgramText(i));
-  return PopulationJson(Name(), texts);
-}
-
-bool AdfMethod::Load(const base::Json& json, base::Diagnostics* errors) {
-  auto parse = [&](const std::string& text, AdfProgram* out, base::Diagnostics* textErrors) {
-    return Parse(text, out, textErrors);
-  };
-  return LoadPopulation(json, Name(), parse, &population_, errors);
-}
-
-const AdfProgram& AdfMethod::Individual(int index) const {
-  KGP_ASSERT(index >= 0 && index < PopulationSize());
-  return population_[static_cast<std::size_t>(index)];
-}
-
-std::unique_ptr<Method> CreateAdfMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors) {
-  AdfParams p;
-  if (!ReadAdfParams(params, path, &p, errors)) return nullptr;
-  return std::make_unique<AdfMethod>(p);
 }
 
 }  // namespace kgp::gp

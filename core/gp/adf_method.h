@@ -9,13 +9,14 @@
 #ifndef KGP_GP_ADF_METHOD_H
 #define KGP_GP_ADF_METHOD_H
 
-#include <memory>
+#include <cstddef>
+#include <iterator>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "core/base/json.h"
-#include "core/gp/method.h"
+#include "core/gp/param_table.h"
+#include "core/gp/population_method.h"
 #include "core/gp/tree.h"
 #include "core/gp/tree_method.h"
 #include "core/gp/tree_ops.h"
@@ -32,33 +33,46 @@ enum class BranchSelection {
   kNodes,    ///< with probability proportional to the branch's nodes (Koza's whole-program draw)
   kUniform,  ///< every branch (each ADF, m1, m2) with equal odds
 };
+/// The names of BranchSelection's values, in its order (ORDER: BranchSelection).
+inline constexpr std::string_view kBranchSelectionNames[] = {"nodes", "uniform"};
+static_assert(std::size(kBranchSelectionNames) == static_cast<std::size_t>(BranchSelection::kUniform) + 1,
+              "ORDER: BranchSelection");
 /// "nodes", "uniform".
 std::string_view BranchSelectionName(BranchSelection selection);
 
-/// Parameters of the ADF method; the JSON keys are in brackets (docs/methods/adf.md).
+/// Parameters of the ADF method: the tree method's keys (kTreeParamTable, for the result
+/// branches) and one row of kAdfParamTable per other member (docs/methods/adf.md).
 struct AdfParams {
-  /// The tree keys: init, init_depth, max_depth, max_size (of each result branch),
-  /// crossover_probability, crossover_points, subtree_mutation_probability, mutation_depth.
   TreeParams tree;
-  int adfCount = 2;       ///< [adf_count] function-defining branches, 1..kMaxAdfCount
-  int adfArgs = 2;        ///< [adf_args] arguments of every ADF, 1..kMaxAdfArgs
-  int adfInitDepth = 4;   ///< [adf_init_depth] depth of initial ADF bodies, 0..adf_max_depth
-  int adfMaxDepth = 8;    ///< [adf_max_depth] depth limit of ADF bodies, 0..64
-  int adfMaxSize = 256;   ///< [adf_max_size] node limit of ADF bodies, 1..2048
-  BranchSelection branchSelection = BranchSelection::kNodes;  ///< [branch_selection]
+  int adfCount = 2;
+  int adfArgs = 2;
+  int adfInitDepth = 4;
+  int adfMaxDepth = 8;
+  int adfMaxSize = 256;
+  BranchSelection branchSelection = BranchSelection::kNodes;
 
   TreeLimits ResultLimits() const { return tree.Limits(); }
   TreeLimits AdfLimits() const { return {adfMaxDepth, adfMaxSize}; }
 };
 
-/// Reads `json` (an object, or null for all defaults) into *out, starting from the defaults.
-/// An absent adf_max_depth or adf_max_size takes the value of max_depth or max_size, an absent
-/// adf_init_depth that of init_depth (lowered to adf_max_depth if that is smaller). On any
-/// error (located by JSON path under `path`; unknown keys are errors) returns false and leaves
-/// *out unchanged.
-bool ReadAdfParams(const base::Json& json, const std::string& path, AdfParams* out, base::Diagnostics* errors);
-/// Every parameter, as ReadAdfParams reads them.
-base::Json AdfParamsJson(const AdfParams& params);
+/// The ADF keys after the tree keys, in the order they are read. When absent, adf_max_depth
+/// and adf_max_size follow max_depth and max_size, and adf_init_depth follows init_depth
+/// (lowered to adf_max_depth if that is smaller); adf_init_depth must not exceed adf_max_depth.
+inline constexpr ParamField<AdfParams> kAdfParamTable[] = {
+    Field<&AdfParams::adfCount>("adf_count", 1, kMaxAdfCount, "function-defining branches per individual"),
+    Field<&AdfParams::adfArgs>("adf_args", 1, kMaxAdfArgs, "arguments of every ADF"),
+    Field<&AdfParams::adfMaxDepth>("adf_max_depth", 0, kMaxTreeDepth, "depth limit of each ADF body"),
+    Field<&AdfParams::adfMaxSize>("adf_max_size", 1, kMaxTreeNodes, "node limit of each ADF body"),
+    Field<&AdfParams::adfInitDepth>("adf_init_depth", 0, kMaxTreeDepth,
+                                    "depth of initial ADF bodies, up to adf_max_depth"),
+    Field<&AdfParams::branchSelection>("branch_selection", kBranchSelectionNames,
+                                       "how crossover and mutation choose a branch"),
+};
+
+/// ReadParams and ParamsJson for AdfParams (gp/population_method.h). ReadParams starts from the
+/// defaults, not from *out, since the absent ADF keys follow the tree keys.
+bool ReadParams(const base::Json& json, const std::string& path, AdfParams* out, base::Diagnostics* errors);
+base::Json ParamsJson(const AdfParams& params);
 
 /// One individual's genome.
 struct AdfProgram {
@@ -74,19 +88,12 @@ struct AdfProgram {
 /// "ADF0", "ADF1", ...: the name of function-defining branch `index` in program text.
 std::string AdfName(int index);
 
-class AdfMethod final : public Method {
+class AdfMethod final : public PopulationMethod<AdfMethod, AdfProgram, AdfParams> {
  public:
   explicit AdfMethod(const AdfParams& params = {});
 
-  std::string Name() const override { return "adf"; }
-  base::Json Params() const override { return AdfParamsJson(params_); }
-  /// Each individual: ADF0.. bodies, then m1 and m2, each by the `init` method.
-  void Initialize(base::Rng& rng, int size) override;
-  int PopulationSize() const override { return static_cast<int>(population_.size()); }
   /// The result branches, calling the individual's own ADF bodies. Never allocates.
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
-  /// Reproduction, then branch-typed crossover, then (optionally) subtree mutation per child.
-  void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext& context) override;
   /// size = nodes of m1 and m2 (a call counts one); SC adds each ADF they call once; EC is the
   /// work of one evaluation (MeasureWithCalls, gp/tree_calls.h).
   Complexity Measure(int index) const override;
@@ -94,18 +101,6 @@ class AdfMethod final : public Method {
   MethodStats Stats() const override;
   /// "(defun ADF0 (ARG0 ARG1) body)" lines, then "(m1 ...)" and "(m2 ...)".
   std::string ProgramText(int index) const override;
-  /// Accepts exactly adf_count definitions named ADF0.. in order, each with adf_args
-  /// parameters, whose bodies read no inputs and make no calls; every branch within its
-  /// limits. False with one located error otherwise (the individual is then unchanged).
-  bool SetProgramText(int index, const std::string& text, base::Diagnostics* errors) override;
-  base::Json Save() const override;
-  /// Checks every program before replacing the population.
-  bool Load(const base::Json& json, base::Diagnostics* errors) override;
-
-  /// The typed parameters.
-  const AdfParams& Config() const { return params_; }
-  /// Individual `index`'s genome.
-  const AdfProgram& Individual(int index) const;
 
  private:
   // Branches are numbered ADF0..ADF<n−1>, then m1 (n) and m2 (n + 1).
@@ -115,19 +110,20 @@ class AdfMethod final : public Method {
   TreeLimits LimitsOf(int branch) const;
   const TreeAlphabet& AlphabetOf(int branch) const;
 
-  AdfProgram RandomIndividual(base::Rng& rng) const;
+  /// ADF0.. bodies, then m1 and m2, each by the `init` method.
+  AdfProgram RandomIndividual(base::Rng& rng) const override;
+  /// Branch-typed crossover, then (optionally) subtree mutation per child.
+  void Vary(base::Rng& rng, AdfProgram* a, AdfProgram* b) const override;
   void Crossover(base::Rng& rng, AdfProgram* a, AdfProgram* b) const;
   void Mutate(base::Rng& rng, AdfProgram* program) const;
-  bool Parse(const std::string& text, AdfProgram* out, base::Diagnostics* errors) const;
+  /// Accepts exactly adf_count definitions named ADF0.. in order, each with adf_args
+  /// parameters, whose bodies read no inputs and make no calls; every branch within its
+  /// limits. False with one located error otherwise (SetProgramText and Load).
+  bool Parse(const std::string& text, AdfProgram* out, base::Diagnostics* errors) const override;
 
-  AdfParams params_;
   TreeAlphabet adfAlphabet_;     // ARG0.., constants, the function set
   TreeAlphabet resultAlphabet_;  // inputs, constants, the function set, calls of ADF0..
-  std::vector<AdfProgram> population_;
 };
-
-/// An AdfMethod from JSON parameters (see ReadAdfParams); nullptr on error.
-std::unique_ptr<Method> CreateAdfMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors);
 
 }  // namespace kgp::gp
 

@@ -12,42 +12,61 @@
 #ifndef KGP_GP_ARL_METHOD_H
 #define KGP_GP_ARL_METHOD_H
 
-#include <memory>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "core/base/json.h"
-#include "core/gp/method.h"
+#include "core/gp/param_table.h"
+#include "core/gp/population_method.h"
 #include "core/gp/tree.h"
 #include "core/gp/tree_method.h"
 #include "core/gp/tree_ops.h"
 
 namespace kgp::gp {
 
-/// Parameters of the ARL method: the tree method's keys plus those below (JSON keys in
-/// brackets; docs/methods/arl.md).
+/// Entropy over 20 bins is at most ln 20 ≈ 2.996: a threshold of 3 starts an epoch every
+/// generation.
+inline constexpr double kMaxArlEntropyThreshold = 3;
+
+/// Parameters of the ARL method: the tree method's keys (kTreeParamTable) and one row of
+/// kArlParamTable per other member (docs/methods/arl.md).
 struct ArlParams {
-  TreeParams tree;                 ///< init, depths, sizes, crossover, subtree mutation
-  double entropyThreshold = 1.5;   ///< [entropy_threshold] 0..3: an epoch begins below it
-  int blockHeight = 3;             ///< [block_height] 2..max_depth+1: node levels of candidate
-                                   ///< blocks, as the paper counts ((Add s0 s1) has 2)
-  int blocksPerEpoch = 2;          ///< [blocks_per_epoch] 0..64: new functions per epoch at most
-  int maxArity = 4;                ///< [max_arity] 1..64: blocks with more terminals are skipped
-  int maxFunctions = 16;           ///< [max_functions] 0..256: size limit of the function set
-  double replaceFraction = 0.2;    ///< [replace_fraction] 0..1: share replaced by newcomers
-  int utility = 5;                 ///< [utility] 1..1000000: generations an unused function lives
-  bool replaceBlock = true;        ///< [replace_block] the source block becomes a call
-  bool dynamicThreshold = false;   ///< [dynamic_threshold] replace entropy_threshold by the rule:
-  double dynamicFraction = 0.8;    ///< [dynamic_fraction] 0..1: an epoch begins below this ×
-                                   ///< the highest entropy since the last epoch
+  TreeParams tree;
+  double entropyThreshold = 1.5;
+  int blockHeight = 3;
+  int blocksPerEpoch = 2;
+  int maxArity = 4;
+  int maxFunctions = 16;
+  double replaceFraction = 0.2;
+  int utility = 5;
+  bool replaceBlock = true;
+  bool dynamicThreshold = false;
+  double dynamicFraction = 0.8;
 };
 
-/// Reads `json` (an object, or null for all defaults) over the values already in *out. On any
-/// error (located by JSON path under `path`; unknown keys are errors) returns false and leaves
-/// *out unchanged.
-bool ReadArlParams(const base::Json& json, const std::string& path, ArlParams* out, base::Diagnostics* errors);
-/// Every parameter, as ReadArlParams reads them.
-base::Json ArlParamsJson(const ArlParams& params);
+/// The ARL keys after the tree keys, in the order they are read. Blocks must fit in the result
+/// trees: block_height − 1 ≤ max_depth.
+inline constexpr ParamField<ArlParams> kArlParamTable[] = {
+    Field<&ArlParams::entropyThreshold>("entropy_threshold", 0, kMaxArlEntropyThreshold,
+                                        "an epoch begins when the population entropy is below this"),
+    Field<&ArlParams::blockHeight>("block_height", 2, kMaxTreeDepth + 1,
+                                   "node levels of candidate blocks, as the paper counts ((Add s0 s1) has 2)"),
+    Field<&ArlParams::blocksPerEpoch>("blocks_per_epoch", 0, 64, "new functions per epoch at most"),
+    Field<&ArlParams::maxArity>("max_arity", 1, 64, "blocks with more terminals are not generalised"),
+    Field<&ArlParams::maxFunctions>("max_functions", 0, 256, "size limit of the function set"),
+    Field<&ArlParams::replaceFraction>("replace_fraction", 0, 1, "share of the population replaced by newcomers"),
+    Field<&ArlParams::utility>("utility", 1, 1000000, "generations a function lives without a winner calling it"),
+    Field<&ArlParams::replaceBlock>("replace_block", "the source block becomes a call of its new function"),
+    Field<&ArlParams::dynamicThreshold>("dynamic_threshold", "the dynamic rule replaces entropy_threshold"),
+    Field<&ArlParams::dynamicFraction>("dynamic_fraction", 0, 1,
+                                       "dynamic rule: an epoch begins below this times the highest entropy since "
+                                       "the last epoch"),
+};
+
+/// ReadParams and ParamsJson for ArlParams (gp/population_method.h).
+bool ReadParams(const base::Json& json, const std::string& path, ArlParams* out, base::Diagnostics* errors);
+base::Json ParamsJson(const ArlParams& params);
 
 /// Book-keeping of one function of the global set (its body is in the FunctionTable).
 struct ArlFunction {
@@ -57,18 +76,20 @@ struct ArlFunction {
   bool used = false; ///< a tournament winner called it (directly or not) this generation
 };
 
-class ArlMethod final : public Method {
+/// The global function set, in creation order: a body calls only functions before it.
+struct ArlFunctionSet {
+  FunctionTable functions;       ///< the bodies; a call node's value indexes them
+  std::vector<ArlFunction> info; ///< one per body
+  int nextId = 0;                ///< the id the next new function takes
+};
+
+class ArlMethod final : public PopulationMethod<ArlMethod, TreeProgram, ArlParams> {
  public:
   explicit ArlMethod(const ArlParams& params = {});
 
-  std::string Name() const override { return "arl"; }
-  base::Json Params() const override { return ArlParamsJson(params_); }
-  /// Random individuals over the plain function set; forgets the function set and epochs.
-  void Initialize(base::Rng& rng, int size) override;
-  int PopulationSize() const override { return static_cast<int>(population_.size()); }
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
-  /// Tree breeding over the extended alphabet; marks the winners' functions as used and
-  /// records each varied child's least fit parent (BreedingContext::winnerStandardized).
+  /// Marks the winners' functions as used, breeds (PopulationMethod::Breed) and records each
+  /// varied child's least fit parent (BreedingContext::winnerStandardized).
   void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext& context) override;
   /// Utility counters and removals, then (entropy below the threshold) a new epoch.
   void EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy,
@@ -80,21 +101,20 @@ class ArlMethod final : public Method {
   /// Adds the text's functions to the global set (reusing identical bodies) and sets the
   /// individual; on any error changes nothing.
   bool SetProgramText(int index, const std::string& text, base::Diagnostics* errors) override;
-  base::Json Save() const override;
-  bool Load(const base::Json& json, base::Diagnostics* errors) override;
 
-  /// The typed parameters.
-  const ArlParams& Config() const { return params_; }
-  /// Individual `index`'s genome (calls index Functions()).
-  const TreeProgram& Individual(int index) const;
-  /// The global function set: bodies and their book-keeping, in creation order (a body calls
-  /// only functions before it).
-  const FunctionTable& Functions() const { return functions_; }
-  const std::vector<ArlFunction>& FunctionInfo() const { return info_; }
+  /// The global function set: bodies and their book-keeping (individuals' calls index them).
+  const FunctionTable& Functions() const { return set_.functions; }
+  const std::vector<ArlFunction>& FunctionInfo() const { return set_.info; }
   /// Epochs begun so far.
   int Epochs() const { return epochs_; }
 
  private:
+  /// A random individual over the current alphabet (Initialize, and the newcomers of epochs).
+  TreeProgram RandomIndividual(base::Rng& rng) const override;
+  /// Forgets the function set and the epochs.
+  void Restart(int size) override;
+  /// Tree crossover and subtree mutation over the extended alphabet.
+  void Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const override;
   void RefreshSymbols();
   void MarkUsed(const TreeProgram& program);
   void AgeFunctions(std::vector<int>* failed);
@@ -106,15 +126,20 @@ class ArlMethod final : public Method {
   void DiscoverFunctions(base::Rng& rng, int source);
   void ReplaceWorst(base::Rng& rng, const std::vector<double>& standardizedFitness, int keep,
                     const std::vector<int>& fresh, std::vector<int>* replaced);
-  TreeProgram Newcomer(base::Rng& rng) const;
 
-  ArlParams params_;
-  std::vector<TreeProgram> population_;
-  FunctionTable functions_;
-  std::vector<ArlFunction> info_;
-  TreeSymbols symbols_;     // F<id> names of functions_, for text
+  // Saved state: the population texts name the global functions (F<id>); the function set,
+  // the counters and the pending differential-fitness records are keys of their own.
+  bool Parse(const std::string& text, TreeProgram* out, base::Diagnostics* errors) const override;
+  std::string SavedText(int index) const override;
+  void WriteSavedKeys(base::Json* saved) const override;
+  SavedKeys ReadSavedKeys() override;
+  bool ReadFunctions(base::ObjectReader* reader);
+  void ReadCounters(base::ObjectReader* reader);
+  void ReadChildren(base::ObjectReader* reader, std::size_t count);
+
+  ArlFunctionSet set_;
+  TreeSymbols symbols_;     // F<id> names of the set's functions, for text
   TreeAlphabet alphabet_;   // the tree alphabet plus a call of every function
-  int nextId_ = 0;
   int epochs_ = 0;
   double peakEntropy_ = 0;  // dynamic threshold: highest entropy since the last epoch
   // Per slot: the varied child bred into it this generation and its least fit parent's
@@ -122,9 +147,6 @@ class ArlMethod final : public Method {
   std::vector<double> parentFitness_;
   std::vector<bool> bredChild_;
 };
-
-/// An ArlMethod from JSON parameters (see ReadArlParams); nullptr on error.
-std::unique_ptr<Method> CreateArlMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors);
 
 }  // namespace kgp::gp
 

@@ -4,7 +4,6 @@
 
 #include "core/base/assert.h"
 #include "core/gp/detail/method_json.h"
-#include "core/gp/detail/population_io.h"
 #include "core/gp/tree_calls.h"
 #include "core/gp/tree_ops.h"
 #include "core/gp/tree_text.h"
@@ -16,14 +15,7 @@ namespace {
 
 void ReadMaParamKeys(base::ObjectReader* r, MaParams* p) {
   ReadTreeParamKeys(r, &p->tree);
-  r->Number("compression_probability", &p->compressionProbability, 0, 1);
-  r->Number("expansion_probability", &p->expansionProbability, 0, 1);
-  r->Int("compression_min_depth", &p->compressionMinDepth, 1, kMaxTreeDepth);
-  r->Int("compression_max_depth", &p->compressionMaxDepth, 1, kMaxTreeDepth);
-  r->Int("max_modules", &p->maxModules, 0, kMaxModulesLimit);
-  r->Int("max_module_arity", &p->maxModuleArity, 0, kMaxModuleArityLimit);
-  r->Bool("adaptive_rates", &p->adaptiveRates);
-  r->Number("adaptive_entropy_threshold", &p->adaptiveEntropyThreshold, 0.1, 3);
+  ReadParamTable(r, kMaParamTable, p);
   if (p->compressionMinDepth > p->compressionMaxDepth)
     r->Error("compression_min_depth", "compression_min_depth " + std::to_string(p->compressionMinDepth) +
                                           " exceeds compression_max_depth " + std::to_string(p->compressionMaxDepth));
@@ -219,22 +211,12 @@ bool CheckDefinitions(const std::vector<FunctionDefinition>& functions, const Ma
 
 // --- Parameters -------------------------------------------------------------------------------
 
-bool ReadMaParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors) {
+bool ReadParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors) {
   return ReadParamsOver(json, path, ReadMaParamKeys, out, errors);
 }
 
-base::Json MaParamsJson(const MaParams& p) {
-  base::Json j = base::Json::object();
-  WriteTreeParamKeys(p.tree, &j);
-  j["compression_probability"] = p.compressionProbability;
-  j["expansion_probability"] = p.expansionProbability;
-  j["compression_min_depth"] = p.compressionMinDepth;
-  j["compression_max_depth"] = p.compressionMaxDepth;
-  j["max_modules"] = p.maxModules;
-  j["max_module_arity"] = p.maxModuleArity;
-  j["adaptive_rates"] = p.adaptiveRates;
-  j["adaptive_entropy_threshold"] = p.adaptiveEntropyThreshold;
-  return j;
+base::Json ParamsJson(const MaParams& params) {
+  return ParamTableJson(kMaParamTable, params, ParamsJson(params.tree));
 }
 
 // --- Individuals ------------------------------------------------------------------------------
@@ -359,7 +341,7 @@ bool ParseMaProgram(std::string_view text, const MaParams& params, MaProgram* ou
 
 // --- The method -------------------------------------------------------------------------------
 
-MaMethod::MaMethod(const MaParams& params) : params_(params), rates_(BaseRates(params)) {
+MaMethod::MaMethod(const MaParams& params) : PopulationMethod("ma", params), rates_(BaseRates(params)) {
   const TreeParams& t = params.tree;
   KGP_ASSERT(t.initDepth <= t.maxDepth && t.mutationDepth <= t.maxDepth);
   KGP_ASSERT(t.maxSize >= 1 && t.maxSize <= kMaxTreeNodes && t.maxDepth <= kMaxTreeDepth);
@@ -367,30 +349,23 @@ MaMethod::MaMethod(const MaParams& params) : params_(params), rates_(BaseRates(p
   KGP_ASSERT(params.maxModuleArity <= kMaxModuleArityLimit && params.adaptiveEntropyThreshold > 0);
 }
 
-void MaMethod::Initialize(base::Rng& rng, int size) {
-  KGP_ASSERT(size >= 0);
-  rates_ = BaseRates(params_);
-  population_.clear();
-  population_.reserve(static_cast<std::size_t>(size));
-  for (int i = 0; i < size; ++i) {
-    population_.emplace_back();
-    population_.back().trees = RandomProgram(rng, params_.tree.init, params_.tree.initDepth, params_.tree.Limits());
-  }
+MaProgram MaMethod::RandomIndividual(base::Rng& rng) const {
+  MaProgram p;
+  p.trees = RandomProgram(rng, params_.tree.init, params_.tree.initDepth, params_.tree.Limits());
+  return p;
 }
+
+void MaMethod::Restart(int) { rates_ = BaseRates(params_); }
 
 ProgramOutputs MaMethod::Run(int index, const ProgramInputs& in) {
   const MaProgram& p = Individual(index);
   return EvaluateProgram(p.trees, in, &p.modules);
 }
 
-void MaMethod::Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext&) {
-  MaProgram a = Individual(winnerA);
-  MaProgram b = Individual(winnerB);
-  if (base::Bernoulli(rng, params_.tree.crossoverProbability)) CrossoverMa(rng, &a, &b, params_);
-  MutateChild(rng, &a);
-  MutateChild(rng, &b);
-  population_[static_cast<std::size_t>(loserA)] = std::move(a);
-  population_[static_cast<std::size_t>(loserB)] = std::move(b);
+void MaMethod::Vary(base::Rng& rng, MaProgram* a, MaProgram* b) const {
+  if (base::Bernoulli(rng, params_.tree.crossoverProbability)) CrossoverMa(rng, a, b, params_);
+  MutateChild(rng, a);
+  MutateChild(rng, b);
 }
 
 // An operator whose probability is 0 draws nothing, so with compression and expansion off the
@@ -430,54 +405,26 @@ MethodStats MaMethod::Stats() const {
 
 std::string MaMethod::ProgramText(int index) const { return FormatMaProgram(Individual(index)); }
 
-bool MaMethod::SetProgramText(int index, const std::string& text, base::Diagnostics* errors) {
-  KGP_ASSERT(index >= 0 && index < PopulationSize());
-  return ParseMaProgram(text, params_, &population_[static_cast<std::size_t>(index)], errors);
+bool MaMethod::Parse(const std::string& text, MaProgram* out, base::Diagnostics* errors) const {
+  return ParseMaProgram(text, params_, out, errors);
 }
 
-base::Json MaMethod::Save() const {
-  std::vector<std::string> texts;
-  for (const MaProgram& p : population_) texts.push_back(FormatMaProgram(p));
-  base::Json j = PopulationJson(Name(), texts);
-  if (params_.adaptiveRates) j["rates"] = {{"compression", rates_.compression}, {"expansion", rates_.expansion}};
-  return j;
+void MaMethod::WriteSavedKeys(base::Json* saved) const {
+  if (params_.adaptiveRates) (*saved)["rates"] = {{"compression", rates_.compression}, {"expansion", rates_.expansion}};
 }
 
-bool MaMethod::ReadRates(base::ObjectReader* reader, MaRates* out) const {
-  *out = BaseRates(params_);
+SavedKeys MaMethod::ReadSavedKeys() {
+  return {{"rates"}, nullptr, [this](base::ObjectReader* r, std::size_t) { ReadRates(r); }};
+}
+
+void MaMethod::ReadRates(base::ObjectReader* reader) {
   const base::Json* rates = reader->Get("rates");
-  if (!rates) return true;
-  if (!params_.adaptiveRates) {
-    reader->Error("rates", "rates are saved only with the adaptive_rates option");
-    return false;
-  }
+  if (!rates) return;
+  if (!params_.adaptiveRates) return reader->Error("rates", "rates are saved only with the adaptive_rates option");
   base::ObjectReader r(*rates, reader->PathOf("rates"), reader->Errors());
-  if (!r.Ok()) return false;
-  bool ok = r.Require("compression") && r.Number("compression", &out->compression, 0, 1);
-  ok = r.Require("expansion") && r.Number("expansion", &out->expansion, 0, 1) && ok;
-  return ok;
-}
-
-bool MaMethod::Load(const base::Json& json, base::Diagnostics* errors) {
-  auto parse = [&](const std::string& text, MaProgram* out, base::Diagnostics* textErrors) {
-    return ParseMaProgram(text, params_, out, textErrors);
-  };
-  MaRates rates;
-  SavedKey savedRates{"rates", [&](base::ObjectReader* r, std::size_t) { ReadRates(r, &rates); }};
-  if (!LoadPopulation(json, Name(), parse, &population_, errors, savedRates)) return false;
-  rates_ = rates;
-  return true;
-}
-
-const MaProgram& MaMethod::Individual(int index) const {
-  KGP_ASSERT(index >= 0 && index < PopulationSize());
-  return population_[static_cast<std::size_t>(index)];
-}
-
-std::unique_ptr<Method> CreateMaMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors) {
-  MaParams p;
-  if (!ReadMaParams(params, path, &p, errors)) return nullptr;
-  return std::make_unique<MaMethod>(p);
+  if (!r.Ok()) return;
+  if (r.Require("compression")) r.Number("compression", &rates_.compression, 0, 1);
+  if (r.Require("expansion")) r.Number("expansion", &rates_.expansion, 0, 1);
 }
 
 }  // namespace kgp::gp

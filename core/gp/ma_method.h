@@ -22,14 +22,14 @@
 #ifndef KGP_GP_MA_METHOD_H
 #define KGP_GP_MA_METHOD_H
 
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/base/json.h"
 #include "core/base/rng.h"
-#include "core/gp/method.h"
+#include "core/gp/param_table.h"
+#include "core/gp/population_method.h"
 #include "core/gp/tree.h"
 #include "core/gp/tree_method.h"
 
@@ -43,28 +43,42 @@ inline constexpr int kMaxModulesLimit = 256;
 /// one byte).
 inline constexpr int kMaxModuleArityLimit = 255;
 
-/// Parameters of Module Acquisition; the JSON keys are in brackets (docs/methods/ma.md).
+/// Parameters of Module Acquisition: the tree method's keys (kTreeParamTable) and one row of
+/// kMaParamTable per other member (docs/methods/ma.md).
 struct MaParams {
-  TreeParams tree;                        ///< the tree method's keys (docs/gp-methods.md)
-  double compressionProbability = 0.1;    ///< [compression_probability] per child
-  double expansionProbability = 0.01;     ///< [expansion_probability] per child
-  int compressionMinDepth = 2;            ///< [compression_min_depth] 1..compression_max_depth
-  int compressionMaxDepth = 5;            ///< [compression_max_depth] ..64; also bounds body depth
-  int maxModules = 16;                    ///< [max_modules] per individual, 0..256
-  int maxModuleArity = 8;                 ///< [max_module_arity] parameters per module, 0..255
-  bool adaptiveRates = false;             ///< [adaptive_rates] need-based rates (NeedBasedRates)
-  double adaptiveEntropyThreshold = 1.5;  ///< [adaptive_entropy_threshold] 0.1..3, for NeedBasedRates
+  TreeParams tree;
+  double compressionProbability = 0.1;
+  double expansionProbability = 0.01;
+  int compressionMinDepth = 2;
+  int compressionMaxDepth = 5;
+  int maxModules = 16;
+  int maxModuleArity = 8;
+  bool adaptiveRates = false;
+  double adaptiveEntropyThreshold = 1.5;
 
   /// The limits every module body satisfies: depth ≤ compression_max_depth, max_size nodes.
   TreeLimits BodyLimits() const { return {compressionMaxDepth, tree.maxSize}; }
 };
 
-/// Reads `json` (an object, or null for all defaults) over the values already in *out: the
-/// tree keys, then the keys above. On any error (located by JSON path under `path`; unknown
-/// keys are errors) returns false and leaves *out unchanged.
-bool ReadMaParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors);
-/// Every parameter, as ReadMaParams reads them.
-base::Json MaParamsJson(const MaParams& params);
+/// The MA keys after the tree keys, in the order they are read. compression_min_depth must not
+/// exceed compression_max_depth.
+inline constexpr ParamField<MaParams> kMaParamTable[] = {
+    Field<&MaParams::compressionProbability>("compression_probability", 0, 1, "chance of a compression per child"),
+    Field<&MaParams::expansionProbability>("expansion_probability", 0, 1, "chance of an expansion per child"),
+    Field<&MaParams::compressionMinDepth>("compression_min_depth", 1, kMaxTreeDepth, "smallest compression depth"),
+    Field<&MaParams::compressionMaxDepth>("compression_max_depth", 1, kMaxTreeDepth,
+                                          "largest compression depth; also the depth limit of a body"),
+    Field<&MaParams::maxModules>("max_modules", 0, kMaxModulesLimit, "modules per individual"),
+    Field<&MaParams::maxModuleArity>("max_module_arity", 0, kMaxModuleArityLimit, "parameters per module"),
+    Field<&MaParams::adaptiveRates>("adaptive_rates", "need-based compression and expansion rates (NeedBasedRates)"),
+    Field<&MaParams::adaptiveEntropyThreshold>("adaptive_entropy_threshold", 0.1, 3,
+                                               "entropy at and above which NeedBasedRates counts the population "
+                                               "as diverse"),
+};
+
+/// ReadParams and ParamsJson for MaParams (gp/population_method.h).
+bool ReadParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors);
+base::Json ParamsJson(const MaParams& params);
 
 // --- Individuals ------------------------------------------------------------------------------
 
@@ -155,45 +169,38 @@ bool ParseMaProgram(std::string_view text, const MaParams& params, MaProgram* ou
 
 // --- The method ---------------------------------------------------------------------------------
 
-class MaMethod final : public Method {
+class MaMethod final : public PopulationMethod<MaMethod, MaProgram, MaParams> {
  public:
   explicit MaMethod(const MaParams& params = {});
 
-  std::string Name() const override { return "ma"; }
-  base::Json Params() const override { return MaParamsJson(params_); }
-  /// Random tree individuals (no modules yet); the rates return to the base rates.
-  void Initialize(base::Rng& rng, int size) override;
-  int PopulationSize() const override { return static_cast<int>(population_.size()); }
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
-  /// Copies, crossover with crossover_probability, then per child: subtree mutation (if on),
-  /// compression and expansion with the rates in force.
-  void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext& context) override;
   /// With adaptive_rates, sets the next generation's rates (NeedBasedRates).
   void EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy,
                      std::vector<int>* replaced) override;
   Complexity Measure(int index) const override;
   MethodStats Stats() const override;
   std::string ProgramText(int index) const override;
-  bool SetProgramText(int index, const std::string& text, base::Diagnostics* errors) override;
-  /// The population texts; with adaptive_rates also "rates": {"compression", "expansion"}.
-  base::Json Save() const override;
-  bool Load(const base::Json& json, base::Diagnostics* errors) override;
 
-  const MaParams& Config() const { return params_; }
-  const MaProgram& Individual(int index) const;
+  /// The compression and expansion rates in force.
   const MaRates& Rates() const { return rates_; }
 
  private:
+  /// Random tree individuals (no modules yet).
+  MaProgram RandomIndividual(base::Rng& rng) const override;
+  /// The rates return to the base rates.
+  void Restart(int size) override;
+  /// Crossover with crossover_probability, then per child: subtree mutation (if on),
+  /// compression and expansion with the rates in force.
+  void Vary(base::Rng& rng, MaProgram* a, MaProgram* b) const override;
+  bool Parse(const std::string& text, MaProgram* out, base::Diagnostics* errors) const override;
+  /// With adaptive_rates, "rates": {"compression", "expansion"} beside the population texts.
+  void WriteSavedKeys(base::Json* saved) const override;
+  SavedKeys ReadSavedKeys() override;
+  void ReadRates(base::ObjectReader* reader);
   void MutateChild(base::Rng& rng, MaProgram* child) const;
-  bool ReadRates(base::ObjectReader* reader, MaRates* out) const;
 
-  MaParams params_;
   MaRates rates_;
-  std::vector<MaProgram> population_;
 };
-
-/// An MaMethod from JSON parameters (see ReadMaParams); nullptr on error.
-std::unique_ptr<Method> CreateMaMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors);
 
 }  // namespace kgp::gp
 

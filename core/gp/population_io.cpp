@@ -13,6 +13,11 @@ bool CheckMethod(base::ObjectReader* reader, std::string_view method) {
   return false;
 }
 
+// Marks `keys` as known to *reader without reading them.
+void MarkKnown(base::ObjectReader* reader, const std::vector<std::string_view>& keys) {
+  for (std::string_view key : keys) reader->Get(key);
+}
+
 }  // namespace
 
 base::Json PopulationJson(std::string_view method, const std::vector<std::string>& texts) {
@@ -64,12 +69,19 @@ bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const P
 }
 
 bool detail::ReadSavedPopulation(const base::Json& json, std::string_view method, const ParseIndividual& parse,
-                                 const SavedKey& extra, base::Diagnostics* errors) {
+                                 const SavedKeys& extra, base::Diagnostics* errors) {
+  // When reading stops early, the keys not read are not also reported as unknown.
   return ReadWholeObject(json, "", [&](base::ObjectReader* reader) {
-    bool parsed = ReadPopulation(reader, method, parse, reader->Errors());
-    if (extra.key.empty()) return;
-    if (parsed) extra.read(reader, reader->Get("population")->size());
-    else reader->Get(extra.key);  // not reported as unknown when the population itself failed
+    if (extra.before && !extra.before(reader)) {
+      MarkKnown(reader, {"method", "population"});
+      MarkKnown(reader, extra.keys);
+      return;
+    }
+    if (!ReadPopulation(reader, method, parse, reader->Errors())) {
+      MarkKnown(reader, extra.keys);
+      return;
+    }
+    if (extra.after) extra.after(reader, reader->Get("population")->size());
   }, errors);
 }
 

@@ -10,16 +10,6 @@
 namespace kgp::gp {
 namespace {
 
-// Every parameter of a method at its default: its reader given an empty object, written back.
-template <typename Params, bool (*Read)(const base::Json&, const std::string&, Params*, base::Diagnostics*),
-          base::Json (*Write)(const Params&)>
-base::Json DefaultsOf() {
-  Params params;
-  base::Diagnostics ignored;  // an empty object always reads
-  Read(base::Json::object(), "", &params, &ignored);
-  return Write(params);
-}
-
 constexpr Rating kPoor = Rating::kPoor, kAverage = Rating::kAverage, kExcellent = Rating::kExcellent;
 
 }  // namespace
@@ -28,18 +18,16 @@ const std::vector<MethodInfo>& Methods() {
   // In the paper's order. The paper's Table 3.3 columns: entropy stability, size stability,
   // behavioural performance.
   static const std::vector<MethodInfo> kMethods = {
-      {"tree", "tree GP", "Koza-style tree GP: two result trees, subtree crossover.", "#3b6fb6", CreateTreeMethod,
-       DefaultsOf<TreeParams, ReadTreeParams, TreeParamsJson>, {kAverage, kAverage, kAverage}},
+      {"tree", "tree GP", "Koza-style tree GP: two result trees, subtree crossover.", "#3b6fb6",
+       CreateMethodOf<TreeMethod>, DefaultParamsJson<TreeParams>, {kAverage, kAverage, kAverage}},
       {"linear", "linear GP", "Linear-genome GP: register programs, two-point crossover, bit-wise mutation.",
-       "#e8871e", CreateLinearMethod, DefaultsOf<LinearParams, ReadLinearParams, LinearParamsJson>,
-       {kExcellent, kExcellent, kPoor}},
+       "#e8871e", CreateMethodOf<LinearMethod>, DefaultParamsJson<LinearParams>, {kExcellent, kExcellent, kPoor}},
       {"adf", "ADF HGP", "Trees with automatically defined functions: function-defining and result branches.",
-       "#2f9e44", CreateAdfMethod, DefaultsOf<AdfParams, ReadAdfParams, AdfParamsJson>, {kPoor, kAverage, kAverage}},
+       "#2f9e44", CreateMethodOf<AdfMethod>, DefaultParamsJson<AdfParams>, {kPoor, kAverage, kAverage}},
       {"ma", "MA HGP", "Module acquisition: subtrees compressed into modules the individual owns.", "#9c5fb5",
-       CreateMaMethod, DefaultsOf<MaParams, ReadMaParams, MaParamsJson>, {kAverage, kPoor, kAverage}},
+       CreateMethodOf<MaMethod>, DefaultParamsJson<MaParams>, {kAverage, kPoor, kAverage}},
       {"arl", "ARL HGP", "Adaptive representation through learning: a shared function set grown from building blocks.",
-       "#d6333b", CreateArlMethod, DefaultsOf<ArlParams, ReadArlParams, ArlParamsJson>,
-       {kExcellent, kExcellent, kExcellent}},
+       "#d6333b", CreateMethodOf<ArlMethod>, DefaultParamsJson<ArlParams>, {kExcellent, kExcellent, kExcellent}},
   };
   return kMethods;
 }

@@ -36,7 +36,8 @@ struct MethodInfo {
   const char* summary;  ///< one sentence for tooltips and help texts
   const char* colour;   ///< "#3b6fb6": the method's colour in every plot (a colour-blind-safe set)
   MethodFactory create;
-  base::Json (*defaults)();                ///< every parameter at its default, as Method::Params()
+  base::Json (*defaults)();                ///< every parameter at its default, as Method::Params(), from
+                                           ///< the parameter tables (no method is built)
   Rating paper[kCriterionCount];           ///< the paper's Table 3.3 row, by Criterion
 };
 

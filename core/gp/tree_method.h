@@ -3,73 +3,74 @@
 #ifndef KGP_GP_TREE_METHOD_H
 #define KGP_GP_TREE_METHOD_H
 
-#include <memory>
 #include <string>
-#include <vector>
 
 #include "core/base/json.h"
-#include "core/gp/method.h"
+#include "core/gp/param_table.h"
+#include "core/gp/population_method.h"
 #include "core/gp/tree.h"
 #include "core/gp/tree_ops.h"
 
 namespace kgp::gp {
 
-/// Parameters of the tree method; the JSON keys are in brackets (docs/gp-methods.md).
+/// Parameters of the tree method: one row of kTreeParamTable per member (docs/gp-methods.md).
 struct TreeParams {
-  TreeInit init = TreeInit::kFull;                  ///< [init] "full" | "grow" | "ramped"
-  int initDepth = 4;                                ///< [init_depth] 0..max_depth
-  int maxDepth = 8;                                 ///< [max_depth] 0..64, per result tree
-  int maxSize = 256;                                ///< [max_size] nodes per result tree, 1..2048
-  double crossoverProbability = 0.9;                ///< [crossover_probability] per breeding
-  PointSelection crossoverPoints = PointSelection::kKoza;  ///< [crossover_points] "koza" | "uniform"
-  double subtreeMutationProbability = 0;            ///< [subtree_mutation_probability] per child
-  int mutationDepth = 3;                            ///< [mutation_depth] new subtrees' depth, 0..max_depth
+  TreeInit init = TreeInit::kFull;
+  int initDepth = 4;
+  int maxDepth = 8;
+  int maxSize = 256;
+  double crossoverProbability = 0.9;
+  PointSelection crossoverPoints = PointSelection::kKoza;
+  double subtreeMutationProbability = 0;
+  int mutationDepth = 3;
 
   TreeLimits Limits() const { return {maxDepth, maxSize}; }
 };
 
-/// Reads the tree keys above through `reader` into *out and checks them against each other:
-/// the hierarchical methods, whose parameters extend the tree method's, read them this way
-/// before their own keys.
+/// The tree keys, in the order they are read. init_depth and mutation_depth must not exceed
+/// max_depth.
+inline constexpr ParamField<TreeParams> kTreeParamTable[] = {
+    Field<&TreeParams::init>("init", kTreeInitNames, "how initial trees are built"),
+    Field<&TreeParams::maxDepth>("max_depth", 0, kMaxTreeDepth, "depth limit of each result tree"),
+    Field<&TreeParams::initDepth>("init_depth", 0, kMaxTreeDepth, "depth of initial trees, up to max_depth"),
+    Field<&TreeParams::maxSize>("max_size", 1, kMaxTreeNodes, "node limit of each result tree"),
+    Field<&TreeParams::crossoverProbability>("crossover_probability", 0, 1, "chance of crossover per breeding"),
+    Field<&TreeParams::crossoverPoints>("crossover_points", kPointSelectionNames,
+                                        "how crossover and mutation points are chosen"),
+    Field<&TreeParams::subtreeMutationProbability>("subtree_mutation_probability", 0, 1,
+                                                   "chance of a subtree mutation per child"),
+    Field<&TreeParams::mutationDepth>("mutation_depth", 0, kMaxTreeDepth,
+                                      "depth of the subtrees mutation makes, up to max_depth"),
+};
+
+/// Reads the tree keys through `reader` into *out and checks them against each other: the
+/// hierarchical methods, whose parameters extend the tree method's, read them this way before
+/// their own keys.
 void ReadTreeParamKeys(base::ObjectReader* reader, TreeParams* out);
-/// Writes the tree keys into the object *json.
-void WriteTreeParamKeys(const TreeParams& params, base::Json* json);
 
-/// Reads `json` (an object, or null for all defaults) over the values already in *out. On any
-/// error (located by JSON path under `path`; unknown keys are errors) returns false and leaves
-/// *out unchanged.
-bool ReadTreeParams(const base::Json& json, const std::string& path, TreeParams* out, base::Diagnostics* errors);
-/// Every parameter, as ReadTreeParams reads them.
-base::Json TreeParamsJson(const TreeParams& params);
+/// ReadParams and ParamsJson for TreeParams (gp/population_method.h).
+bool ReadParams(const base::Json& json, const std::string& path, TreeParams* out, base::Diagnostics* errors);
+base::Json ParamsJson(const TreeParams& params);
 
-class TreeMethod final : public Method {
+/// The tree method's variation of two copied winners: crossover with crossover_probability,
+/// then subtree mutation with subtree_mutation_probability per child, new subtrees drawn from
+/// `alphabet` (ARL varies its individuals so, over its extended alphabet).
+void VaryTreePrograms(base::Rng& rng, TreeProgram* a, TreeProgram* b, const TreeParams& params,
+                      const TreeAlphabet& alphabet = {});
+
+class TreeMethod final : public PopulationMethod<TreeMethod, TreeProgram, TreeParams> {
  public:
   explicit TreeMethod(const TreeParams& params = {});
 
-  std::string Name() const override { return "tree"; }
-  base::Json Params() const override { return TreeParamsJson(params_); }
-  void Initialize(base::Rng& rng, int size) override;
-  int PopulationSize() const override { return static_cast<int>(population_.size()); }
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
-  void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext& context) override;
   Complexity Measure(int index) const override;
   std::string ProgramText(int index) const override;
-  bool SetProgramText(int index, const std::string& text, base::Diagnostics* errors) override;
-  base::Json Save() const override;
-  bool Load(const base::Json& json, base::Diagnostics* errors) override;
-
-  /// The typed parameters.
-  const TreeParams& Config() const { return params_; }
-  /// Individual `index`'s genome.
-  const TreeProgram& Individual(int index) const;
 
  private:
-  TreeParams params_;
-  std::vector<TreeProgram> population_;
+  TreeProgram RandomIndividual(base::Rng& rng) const override;
+  void Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const override;
+  bool Parse(const std::string& text, TreeProgram* out, base::Diagnostics* errors) const override;
 };
-
-/// A TreeMethod from JSON parameters (see ReadTreeParams); nullptr on error.
-std::unique_ptr<Method> CreateTreeMethod(const base::Json& params, const std::string& path, base::Diagnostics* errors);
 
 }  // namespace kgp::gp
 

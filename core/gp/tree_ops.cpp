@@ -99,17 +99,10 @@ Tree Generate(base::Rng& rng, int depth, bool full, bool functionRoot, int maxSi
 
 }  // namespace
 
-std::string_view TreeInitName(TreeInit init) {
-  switch (init) {
-    case TreeInit::kFull: return "full";
-    case TreeInit::kGrow: return "grow";
-    case TreeInit::kRamped: return "ramped";
-  }
-  return "?";
-}
+std::string_view TreeInitName(TreeInit init) { return kTreeInitNames[static_cast<std::size_t>(init)]; }
 
 std::string_view PointSelectionName(PointSelection selection) {
-  return selection == PointSelection::kKoza ? "koza" : "uniform";
+  return kPointSelectionNames[static_cast<std::size_t>(selection)];
 }
 
 Node RandomTerminal(base::Rng& rng, const TreeAlphabet& alphabet) {

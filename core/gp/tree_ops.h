@@ -9,6 +9,8 @@
 #ifndef KGP_GP_TREE_OPS_H
 #define KGP_GP_TREE_OPS_H
 
+#include <cstddef>
+#include <iterator>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +26,9 @@ enum class TreeInit {
             ///< with odds 10 : 17 (one per symbol)
   kRamped,  ///< ramped half-and-half: depth uniform in [min(2, d), d], full or grow by a coin
 };
+/// The names of TreeInit's values, in its order (ORDER: TreeInit).
+inline constexpr std::string_view kTreeInitNames[] = {"full", "grow", "ramped"};
+static_assert(std::size(kTreeInitNames) == static_cast<std::size_t>(TreeInit::kRamped) + 1, "ORDER: TreeInit");
 /// "full", "grow", "ramped".
 std::string_view TreeInitName(TreeInit init);
 
@@ -32,6 +37,10 @@ enum class PointSelection {
   kKoza,     ///< a function node with probability 0.9, a leaf with 0.1 (a leaf if no function)
   kUniform,  ///< every node equally likely
 };
+/// The names of PointSelection's values, in its order (ORDER: PointSelection).
+inline constexpr std::string_view kPointSelectionNames[] = {"koza", "uniform"};
+static_assert(std::size(kPointSelectionNames) == static_cast<std::size_t>(PointSelection::kUniform) + 1,
+              "ORDER: PointSelection");
 /// "koza", "uniform".
 std::string_view PointSelectionName(PointSelection selection);
 

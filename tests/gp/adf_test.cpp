@@ -22,7 +22,7 @@ namespace {
 AdfParams ParamsFrom(const std::string& json) {
   AdfParams p;
   base::Diagnostics ds;
-  REQUIRE(ReadAdfParams(ParseJsonOrFail(json), "/method", &p, &ds));
+  REQUIRE(ReadParams(ParseJsonOrFail(json), "/method", &p, &ds));
   return p;
 }
 
@@ -132,7 +132,7 @@ TEST_CASE("ADF limits follow the result-branch keys unless given", "[gp][adf]") 
   CHECK(explicitDepth.adfMaxDepth == 8);
   CHECK(explicitDepth.branchSelection == BranchSelection::kUniform);
   AdfMethod method(small);
-  CHECK(AdfParamsJson(small) == method.Params());
+  CHECK(ParamsJson(small) == method.Params());
 }
 
 TEST_CASE("bad ADF parameters are located by JSON path", "[gp][adf]") {

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include "core/gp/adf_method.h"
+#include "core/gp/arl_method.h"
+#include "core/gp/detail/method_json.h"
 #include "core/gp/linear_method.h"
+#include "core/gp/ma_method.h"
 #include "core/gp/registry.h"
 #include "core/gp/tree_method.h"
 #include "tests/gp/gp_test_util.h"
@@ -22,6 +26,40 @@ std::string LoadError(Method* m, const std::string& jsonText) {
   base::Diagnostics ds;
   if (m->Load(ParseJsonOrFail(jsonText), &ds)) return "(loaded)";
   return First(ds);
+}
+
+// A value of `spec` other than `value`, within its range.
+double OtherValue(const ParamSpec& spec, double value) {
+  switch (spec.kind) {
+    case ParamKind::kInt:
+    case ParamKind::kReal: return value == spec.max ? spec.min : spec.max;
+    case ParamKind::kBool: return value == 0 ? 1 : 0;
+    case ParamKind::kEnum: return static_cast<double>((static_cast<std::size_t>(value) + 1) % spec.nameCount);
+  }
+  return value;
+}
+
+// Every row of `table`, given another value in JSON, reads it into its member alone and
+// writes it back.
+template <typename Params, std::size_t N>
+void CheckParamRows(const ParamField<Params> (&table)[N]) {
+  const Params defaults{};
+  const base::Json written = ParamTableJson(table, defaults);
+  CHECK(written.size() == N);  // one key per row
+  for (const ParamField<Params>& field : table) {
+    INFO(field.spec.key);
+    CHECK_FALSE(field.spec.doc.empty());
+    const double other = OtherValue(field.spec, field.get(defaults));
+    base::Json json = base::Json::object();
+    json[std::string(field.spec.key)] = ParamValueJson(field.spec, other);
+    Params read = defaults;
+    base::Diagnostics ds;
+    REQUIRE(ReadWholeObject(json, "", [&](base::ObjectReader* r) { ReadParamTable(r, table, &read); }, &ds));
+    CHECK(field.get(read) == other);
+    base::Json expected = written;
+    expected[std::string(field.spec.key)] = json[std::string(field.spec.key)];
+    CHECK(ParamTableJson(table, read) == expected);
+  }
 }
 
 }  // namespace
@@ -68,6 +106,23 @@ TEST_CASE("bad method parameters are located by JSON path", "[gp]") {
   CHECK(error("tre", "{}") == "/method: unknown method 'tre' (did you mean 'tree'?)" + all);
   CHECK(error("Linear", "{}") == "/method: unknown method 'Linear' (did you mean 'linear'?)" + all);
   CHECK(error("genetic", "{}") == "/method: unknown method 'genetic'" + all);
+}
+
+TEST_CASE("every parameter row reads and writes its own member", "[gp]") {
+  CheckParamRows(kTreeParamTable);
+  CheckParamRows(kLinearParamTable);
+  CheckParamRows(kAdfParamTable);
+  CheckParamRows(kMaParamTable);
+  CheckParamRows(kArlParamTable);
+}
+
+TEST_CASE("the registry's defaults are what a method made without parameters reports", "[gp]") {
+  for (const MethodInfo& info : Methods()) {
+    INFO(info.name);
+    base::Json defaults = info.defaults();
+    CHECK(defaults == ResolvedParams(info.name, base::Json()));
+    CHECK(defaults == ResolvedParams(info.name, defaults));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -39,32 +39,38 @@ bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const P
 /// column 5: ..."): the position is inside the string, not the JSON file.
 void AddressTextErrors(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors);
 
-/// A method's own key beside the population (linear GP's "registers", MA's "rates"). `read` is
-/// called with the number of individuals once every text has parsed; otherwise the key is only
-/// marked as known, so that a broken population is not also reported as an unknown key.
-struct SavedKey {
-  std::string_view key;  ///< empty: the method has no key of its own
-  std::function<void(base::ObjectReader* reader, std::size_t count)> read;
+/// What a method saves beside its population (linear GP's "registers", MA's "rates", ARL's
+/// function set), read with the population all or nothing.
+struct SavedKeys {
+  /// Every key of the method's own. When reading stops early (a broken population, or `before`
+  /// failed) they are only marked as known, so that one problem is not also reported as
+  /// unknown keys.
+  std::vector<std::string_view> keys;
+  /// Reads what the texts are parsed against (ARL's function set), before them; false: the
+  /// texts are not read. None: nothing to read first.
+  std::function<bool(base::ObjectReader* reader)> before;
+  /// Reads the rest once every text has parsed, given the number of individuals. None: nothing.
+  std::function<void(base::ObjectReader* reader, std::size_t count)> after;
 };
 
-/// Reads a whole saved population (ReadPopulation, then `extra`; unknown keys are errors),
-/// parsing each text with `parse(text, &individual, textErrors)`. Returns true and replaces
-/// *population only if nothing was wrong; otherwise *population is unchanged.
+/// Reads a whole saved population (`extra.before`, ReadPopulation, then `extra.after`; unknown
+/// keys are errors), parsing each text with `parse(text, &individual, textErrors)`. Returns
+/// true and replaces *population only if nothing was wrong; otherwise *population is unchanged.
 template <typename Individual, typename Parse>
 bool LoadPopulation(const base::Json& json, std::string_view method, Parse parse, std::vector<Individual>* population,
-                    base::Diagnostics* errors, const SavedKey& extra = {});
+                    base::Diagnostics* errors, const SavedKeys& extra = {});
 
 // --- Implementation ---------------------------------------------------------------------------
 
 namespace detail {
 // LoadPopulation without the individuals' type: `parse` keeps each individual itself.
 bool ReadSavedPopulation(const base::Json& json, std::string_view method, const ParseIndividual& parse,
-                         const SavedKey& extra, base::Diagnostics* errors);
+                         const SavedKeys& extra, base::Diagnostics* errors);
 }  // namespace detail
 
 template <typename Individual, typename Parse>
 bool LoadPopulation(const base::Json& json, std::string_view method, Parse parse, std::vector<Individual>* population,
-                    base::Diagnostics* errors, const SavedKey& extra) {
+                    base::Diagnostics* errors, const SavedKeys& extra) {
   std::vector<Individual> loaded;
   auto parseNext = [&](const std::string& text, base::Diagnostics* textErrors) {
     loaded.emplace_back();
