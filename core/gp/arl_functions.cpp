@@ -125,6 +125,8 @@ TreeSymbols SymbolsOf(const ArlFunctionSet& set) {
   return symbols;
 }
 
+int IdsLeft(const ArlFunctionSet& set) { return std::numeric_limits<int>::max() - set.nextId; }
+
 std::vector<Block> ChooseBlocks(base::Rng& rng, const TreeProgram& program, const FunctionTable& functions,
                                 const ArlParams& params, int count) {
   return DrawWithoutReplacement(rng, CandidateBlocks(program, functions, params), count);
@@ -148,6 +150,10 @@ int MergeDefinition(const FunctionDefinition& d, const std::vector<int>& global,
   if (!problem->empty()) return -1;
   int id = IdFromName(d.name);
   bool taken = std::any_of(set->info.begin(), set->info.end(), [id](const ArlFunction& f) { return f.id == id; });
+  if ((id < 0 || taken) && IdsLeft(*set) == 0) {
+    *problem = "no function id is left for " + d.name + " (next_id is at its limit)";
+    return -1;
+  }
   if (id < 0 || taken) id = set->nextId;
   set->nextId = std::max(set->nextId, id + 1);
   set->functions.push_back(std::move(body));

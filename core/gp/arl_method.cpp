@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 #include "core/base/assert.h"
 #include "core/gp/detail/arl_functions.h"
@@ -163,7 +164,7 @@ bool ArlMethod::EpochDue(double entropy) {
 
 void ArlMethod::StartEpoch(base::Rng& rng, const std::vector<double>& standardizedFitness,
                            const std::vector<int>& fresh, std::vector<int>* replaced) {
-  ++epochs_;
+  if (epochs_ < std::numeric_limits<int>::max()) ++epochs_;  // a loaded count may be at the limit
   int source = MostPromising(standardizedFitness);
   if (source >= 0) DiscoverFunctions(rng, source);
   ReplaceWorst(rng, standardizedFitness, source, fresh, replaced);
@@ -185,6 +186,7 @@ int ArlMethod::MostPromising(const std::vector<double>& standardizedFitness) con
 
 void ArlMethod::DiscoverFunctions(base::Rng& rng, int source) {
   int room = std::min(params_.blocksPerEpoch, params_.maxFunctions - static_cast<int>(set_.functions.size()));
+  room = std::min(room, IdsLeft(set_));
   if (room <= 0) return;
   TreeProgram& program = population_[static_cast<std::size_t>(source)];
   std::vector<Block> chosen = ChooseBlocks(rng, program, set_.functions, params_, room);

@@ -41,7 +41,7 @@ namespace kgp::gp {
 inline constexpr int kMaxModulesLimit = 256;
 /// Most parameters a module may take (the ceiling of max_module_arity: a call node's arity is
 /// one byte).
-inline constexpr int kMaxModuleArityLimit = 255;
+inline constexpr int kMaxModuleArityLimit = kMaxNodeArity;
 
 /// Parameters of Module Acquisition: the tree method's keys (kTreeParamTable) and one row of
 /// kMaParamTable per other member (docs/methods/ma.md).

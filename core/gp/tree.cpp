@@ -136,7 +136,7 @@ Node Terminal(Op op, std::int32_t value) {
 }
 
 void AppendFunction(Tree* tree, Op op, int arity, std::int32_t value) {
-  KGP_ASSERT(arity >= 0 && arity <= 255 && arity <= static_cast<int>(tree->size()));
+  KGP_ASSERT(arity >= 0 && arity <= kMaxNodeArity && arity <= static_cast<int>(tree->size()));
   int end = static_cast<int>(tree->size());
   int start = end;
   for (int c = 0; c < arity; ++c) start = SubtreeStart(*tree, start - 1);

@@ -37,6 +37,10 @@ struct Node {
   friend bool operator!=(const Node& a, const Node& b) { return !(a == b); }
 };
 
+/// Most children a node may have (Node::arity is one byte): the most arguments of a call, and so
+/// the most parameters of a function.
+inline constexpr int kMaxNodeArity = 255;
+
 /// A tree in postfix order; the root is back().
 using Tree = std::vector<Node>;
 

@@ -243,6 +243,8 @@ bool ParseDefinition(TextScanner* scanner, const std::vector<FunctionDefinition>
   for (Token t = scanner->Next(); t.kind != TokenKind::kRightParen; t = scanner->Next()) {
     if (t.text != "ARG" + std::to_string(arity))
       return fail(t, "expected parameter ARG" + std::to_string(arity) + " or ')', found " + Describe(t));
+    if (arity == kMaxNodeArity)  // a call of the function could not hold its arguments
+      return fail(t, "too many parameters: a function takes at most " + std::to_string(kMaxNodeArity));
     ++arity;
   }
   TreeSymbols symbols = SymbolsOf(earlier);

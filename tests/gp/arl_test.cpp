@@ -484,6 +484,25 @@ TEST_CASE("bad ARL program text is rejected with located errors", "[gp][arl]") {
         "2:8: the body of F1 with every call expanded exceeds max_depth 4 or max_size 256");
 }
 
+TEST_CASE("function ids and epochs stop at the largest int instead of overflowing", "[gp][arl]") {
+  ArlMethod m(EvolvedParams());
+  base::Rng rng(18);
+  m.Initialize(rng, 8);
+  SetText(&m, 0, "(defun F2147483646 (ARG0 ARG1) (Add ARG0 ARG1))\n(m1 (F2147483646 s0 s1))\n(m2 s0)\n");
+  CHECK(m.FunctionInfo().back().id == 2147483646);
+  CHECK(m.Save()["next_id"] == 2147483647);
+  CHECK(TextError(&m, "(defun G (ARG0 ARG1) (Sub ARG0 ARG1))\n(m1 (G s0 s1))\n(m2 s0)\n") ==
+        "1:8: no function id is left for G (next_id is at its limit)");
+  Reload(&m, [](base::Json* j) { (*j)["epochs"] = 2147483647; });
+  for (int g = 0; g < 3; ++g) Generation(&m, rng, 0);  // epochs that could add functions
+  CHECK(m.Epochs() == 2147483647);
+  for (const ArlFunction& f : m.FunctionInfo()) CHECK(f.id == 2147483646);
+  ArlMethod other(m.Config());
+  base::Diagnostics ds;
+  CHECK(other.Load(m.Save(), &ds));
+  CHECK(ds.empty());
+}
+
 // ---------------------------------------------------------------------------------------------
 // Saving, loading, determinism
 // ---------------------------------------------------------------------------------------------

@@ -62,6 +62,47 @@ void CheckParamRows(const ParamField<Params> (&table)[N]) {
   }
 }
 
+// Calls `visit(value, path)` on every value of `json` down to `depth` levels, the first three
+// elements of each array.
+template <typename Visit>
+void VisitValues(base::Json* json, const std::string& path, int depth, Visit visit) {
+  visit(json, path);
+  if (depth == 0) return;
+  if (json->is_object())
+    for (auto it = json->begin(); it != json->end(); ++it) VisitValues(&it.value(), path + "/" + it.key(), depth - 1, visit);
+  if (json->is_array())
+    for (std::size_t i = 0; i < json->size() && i < 3; ++i) VisitValues(&(*json)[i], base::JoinPath(path, i), depth - 1, visit);
+}
+
+// Loads `m`'s own saved state with each of its values replaced in turn by values of every
+// JSON type: each load either succeeds or fails with located errors, leaving `m` unchanged.
+void CheckCorruptedStates(Method* m) {
+  const base::Json saved = m->Save();
+  const base::Json replacements[] = {nullptr, true, -1, 0, 7, 2147483648LL, -2147483649LL, 18446744073709551615ULL,
+                                     1e300, 0.5, "x", "(m1 s0)(m2 s1)", base::Json::array(), base::Json::array({1, 2}),
+                                     base::Json::object()};
+  base::Json work = saved;
+  int loads = 0;
+  VisitValues(&work, "", 4, [&](base::Json* value, const std::string& path) {
+    const base::Json original = *value;
+    for (const base::Json& replacement : replacements) {
+      *value = replacement;
+      INFO(path + " = " + replacement.dump());
+      base::Diagnostics ds;
+      ++loads;
+      if (m->Load(work, &ds)) {
+        REQUIRE(m->Load(saved, &ds));  // back to the original for the next replacement
+        continue;
+      }
+      REQUIRE_FALSE(ds.empty());
+      CHECK_FALSE(ds[0].path.empty());
+      CHECK(m->Save() == saved);
+    }
+    *value = original;
+  });
+  CHECK(loads > 50);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -122,6 +163,57 @@ TEST_CASE("the registry's defaults are what a method made without parameters rep
     base::Json defaults = info.defaults();
     CHECK(defaults == ResolvedParams(info.name, base::Json()));
     CHECK(defaults == ResolvedParams(info.name, defaults));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Saved states, whatever the method
+// ---------------------------------------------------------------------------------------------
+
+TEST_CASE("corrupted saved states fail with located errors and change nothing", "[gp]") {
+  const std::pair<const char*, const char*> configs[] = {
+      {"tree", "{}"}, {"linear", R"J({"memory": true})J"}, {"adf", "{}"},
+      {"ma", R"J({"adaptive_rates": true, "compression_probability": 0.5})J"}, {"arl", R"J({"entropy_threshold": 3})J"}};
+  for (const auto& [name, params] : configs) {
+    INFO(name);
+    base::Diagnostics ds;
+    std::unique_ptr<Method> m = CreateMethod(name, ParseJsonOrFail(params), "/method", &ds);
+    REQUIRE(m);
+    base::Rng rng = base::MakeRng(3, "gp.corrupt");
+    m->Initialize(rng, 6);
+    for (int g = 0; g < 6; ++g) {  // a few generations, so that ARL has functions and MA modules
+      TournamentHash(m.get(), rng, 3, HashedMeasures::kSize);
+      std::vector<int> replaced;
+      m->EndGeneration(rng, {1, 2, 3, 4, 5, 6}, 0.5, &replaced);
+    }
+    if (m->Name() == "ma") REQUIRE(m->Stats().modulesPerIndividual > 0);
+    if (m->Name() == "arl") REQUIRE(m->Stats().functionSetSize > 0);
+    CheckCorruptedStates(m.get());
+  }
+}
+
+TEST_CASE("definitions wider than a call node can hold are rejected by every method that has them", "[gp]") {
+  std::string parameters, arguments;
+  for (int a = 0; a < 256; ++a) {
+    parameters += " ARG" + std::to_string(a);
+    arguments += " 1";
+  }
+  const std::string text = "(defun F0 (" + parameters + ") (Add ARG0 ARG1))\n(m1 (F0" + arguments + "))\n(m2 s0)\n";
+  const std::string error = ": too many parameters: a function takes at most 255";
+  const std::string at = std::to_string(text.find("ARG255") + 1);
+  for (const char* name : {"adf", "ma", "arl"}) {
+    INFO(name);
+    base::Diagnostics ds;
+    std::unique_ptr<Method> m = CreateMethod(name, base::Json(), "/method", &ds);
+    base::Rng rng(4);
+    m->Initialize(rng, 2);
+    const std::string before = m->ProgramText(1);
+    CHECK(OnlyError(m->SetProgramText(1, text, &ds), ds) == "1:" + at + error);
+    CHECK(m->ProgramText(1) == before);
+    if (std::string(name) == "arl") continue;  // ARL saves its functions apart from the texts
+    base::Json saved = {{"method", name}, {"population", {text}}};
+    CHECK(LoadError(m.get(), saved.dump()) == "/population/0: line 1, column " + at + error);
+    CHECK(m->PopulationSize() == 2);
   }
 }
 

@@ -126,6 +126,27 @@ TEST_CASE("calls and arguments print and parse by their signatures", "[gp]") {
   CHECK(First(ds) == "1:7: unknown terminal 'ARG2' (did you mean 'ARG0'?)");
 }
 
+TEST_CASE("a definition takes at most 255 parameters, so that a call of it fits its node", "[gp]") {
+  auto text = [](int parameters) {
+    std::string names, arguments;
+    for (int a = 0; a < parameters; ++a) {
+      names += " ARG" + std::to_string(a);
+      arguments += " 1";
+    }
+    return "(defun F (" + names + ") (Add ARG0 ARG1))\n(m1 (F" + arguments + "))\n(m2 s0)\n";
+  };
+  const TreeLimits limits{8, 2048};
+  DefinedProgram p;
+  base::Diagnostics ds;
+  REQUIRE(ParseDefinedProgram(text(255), limits, limits, &p, &ds));
+  CHECK(p.functions[0].arity == 255);
+  CHECK(p.program.results[0].back().arity == 255);
+  const std::string wide = text(256);
+  const std::size_t column = wide.find("ARG255") + 1;
+  CHECK(OnlyError(ParseDefinedProgram(wide, limits, limits, &p, &ds), ds) ==
+        "1:" + std::to_string(column) + ": too many parameters: a function takes at most 255");
+}
+
 TEST_CASE("mangled tree text is parsed or rejected, never accepted invalid", "[gp]") {
   base::Rng rng(12);
   const char alphabet[] = "()ms0123456789lAdSubMulDivANDORXIFLTEHR ;\n\t-x";

@@ -26,6 +26,8 @@ namespace kgp::gp {
 std::string FunctionName(int id);
 /// The call names (F<id>) and arities of the set's functions, in the set's order.
 TreeSymbols SymbolsOf(const ArlFunctionSet& set);
+/// How many more functions the set can number (ids stay below INT_MAX).
+int IdsLeft(const ArlFunctionSet& set);
 
 /// A subtree of an individual generalised into a function body: the k-th terminal occurrence
 /// (in postfix order) became ARGk, and `args` holds the terminals it replaced, in order.
