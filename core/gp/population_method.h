@@ -1,9 +1,9 @@
 // gp::PopulationMethod: the part of gp::Method that the five methods share.
 //
-// A method derives from PopulationMethod<Self, Genome, Params>, which holds the typed
-// parameters and the population of genomes and implements Name, Params, Initialize,
-// PopulationSize, SetProgramText, Save and Load in the common population format
-// (gp/detail/population_io.h), and Breed. The method states what differs: how a genome is made
+// A method class `Self` derives from PopulationMethod<Self, Genome, Params>, which holds the
+// typed parameters and the population of genomes and implements Name, Params, Initialize,
+// PopulationSize, Breed and SetProgramText, and Save and Load in the common population format
+// (gp/detail/population_io.h). The method states what differs: how a genome is made
 // (RandomIndividual), run, varied (Vary), measured, printed (ProgramText) and parsed (Parse),
 // and what it keeps and saves beside the population (Restart, WriteSavedKeys, ReadSavedKeys).
 //
@@ -76,7 +76,8 @@ class PopulationMethod : public Method {
   /// Varies two copies of tournament winners (Breed): crossover with the method's probability,
   /// mutation where the method has it.
   virtual void Vary(base::Rng& rng, Genome* a, Genome* b) const = 0;
-  /// Parses one individual's text as Save writes it; false with one located error.
+  /// Parses one individual's text as Save writes it (SetProgramText, Load); false with one
+  /// located error.
   virtual bool Parse(const std::string& text, Genome* out, base::Diagnostics* errors) const = 0;
   /// The text Save writes for individual `index`: ProgramText unless the method overrides it.
   virtual std::string SavedText(int index) const { return ProgramText(index); }

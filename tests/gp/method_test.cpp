@@ -69,9 +69,11 @@ void VisitValues(base::Json* json, const std::string& path, int depth, Visit vis
   visit(json, path);
   if (depth == 0) return;
   if (json->is_object())
-    for (auto it = json->begin(); it != json->end(); ++it) VisitValues(&it.value(), path + "/" + it.key(), depth - 1, visit);
+    for (auto it = json->begin(); it != json->end(); ++it)
+      VisitValues(&it.value(), base::JoinPath(path, it.key()), depth - 1, visit);
   if (json->is_array())
-    for (std::size_t i = 0; i < json->size() && i < 3; ++i) VisitValues(&(*json)[i], base::JoinPath(path, i), depth - 1, visit);
+    for (std::size_t i = 0; i < json->size() && i < 3; ++i)
+      VisitValues(&(*json)[i], base::JoinPath(path, i), depth - 1, visit);
 }
 
 // Loads `m`'s own saved state with each of its values replaced in turn by values of every
@@ -172,8 +174,11 @@ TEST_CASE("the registry's defaults are what a method made without parameters rep
 
 TEST_CASE("corrupted saved states fail with located errors and change nothing", "[gp]") {
   const std::pair<const char*, const char*> configs[] = {
-      {"tree", "{}"}, {"linear", R"J({"memory": true})J"}, {"adf", "{}"},
-      {"ma", R"J({"adaptive_rates": true, "compression_probability": 0.5})J"}, {"arl", R"J({"entropy_threshold": 3})J"}};
+      {"tree", "{}"},
+      {"linear", R"J({"memory": true})J"},
+      {"adf", "{}"},
+      {"ma", R"J({"adaptive_rates": true, "compression_probability": 0.5})J"},
+      {"arl", R"J({"entropy_threshold": 3})J"}};
   for (const auto& [name, params] : configs) {
     INFO(name);
     base::Diagnostics ds;
