@@ -1,6 +1,8 @@
 #include "core/base/json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace kgp::base {
 namespace {
@@ -169,43 +171,157 @@ void ObjectReader::Error(std::string_view key, std::string message) {
   errors_->push_back(std::move(d));
 }
 
-static std::string Num(double v) {
+namespace {
+
+std::string Num(double v) {
   Json j = v;
   return j.dump();
 }
 
-bool ObjectReader::Number(std::string_view key, double* out, double min, double max) {
-  const Json* v = Get(key);
-  if (!v) return true;
-  if (!v->is_number()) {
-    Error(key, "expected a number, found " + std::string(JsonTypeName(*v)));
+// "a string", or "an array of 2" for arrays (whose length is usually the point).
+std::string Described(const Json& value) {
+  if (value.is_array()) return "an array of " + std::to_string(value.size());
+  return std::string(JsonTypeName(value));
+}
+
+bool NumberItem(const Json& v, const std::string& path, double min, double max, double* out, Diagnostics* errors) {
+  if (!v.is_number()) {
+    errors->push_back(PathError(path, "expected a number, found " + std::string(JsonTypeName(v))));
     return false;
   }
-  double x = v->get<double>();
+  double x = v.get<double>();
   if (!std::isfinite(x) || x < min || x > max) {
-    Error(key, "value " + Num(x) + " is out of range [" + Num(min) + ", " + Num(max) + "]");
+    errors->push_back(PathError(path, "value " + Num(x) + " is out of range [" + Num(min) + ", " + Num(max) + "]"));
     return false;
   }
   *out = x;
   return true;
 }
 
+bool IntegerItem(const Json& v, const std::string& path, std::int64_t min, std::int64_t max, std::int64_t* out,
+                 Diagnostics* errors) {
+  if (!v.is_number_integer()) {
+    errors->push_back(PathError(path, "expected an integer, found " +
+                                          std::string(v.is_number() ? "a fraction" : JsonTypeName(v))));
+    return false;
+  }
+  if (!IntegerIn(v, min, max, out)) {
+    errors->push_back(PathError(path, "value " + v.dump() + " is out of range [" + std::to_string(min) + ", " +
+                                          std::to_string(max) + "]"));
+    return false;
+  }
+  return true;
+}
+
+// The array `value` of exactly `count` elements, each read by item(element, path, &slot)
+// (which reports its own error); `out` changes only if every element was read.
+template <typename T, typename ReadItem>
+bool ReadFixedArray(const Json& value, const std::string& path, std::size_t count, std::string_view items,
+                    ReadItem item, T* out, Diagnostics* errors) {
+  if (!value.is_array() || value.size() != count) {
+    errors->push_back(PathError(path, "expected an array of " + std::to_string(count) + " " + std::string(items) +
+                                          ", found " + Described(value)));
+    return false;
+  }
+  std::vector<T> read(count);
+  for (std::size_t i = 0; i < count; ++i)
+    if (!item(value[i], JoinPath(path, i), &read[i])) return false;
+  std::copy(read.begin(), read.end(), out);
+  return true;
+}
+
+}  // namespace
+
+bool IntegerIn(const Json& value, std::int64_t min, std::int64_t max, std::int64_t* out) {
+  std::int64_t v = 0;
+  if (value.is_number_unsigned()) {
+    std::uint64_t u = value.get<std::uint64_t>();
+    if (max < 0 || u > static_cast<std::uint64_t>(max)) return false;
+    v = static_cast<std::int64_t>(u);
+  } else if (value.is_number_integer()) {
+    v = value.get<std::int64_t>();
+  } else {
+    return false;
+  }
+  if (v < min || v > max) return false;
+  *out = v;
+  return true;
+}
+
+bool ReadNumbers(const Json& value, const std::string& path, std::size_t count, double* out, double min, double max,
+                 Diagnostics* errors) {
+  auto item = [&](const Json& v, const std::string& at, double* x) { return NumberItem(v, at, min, max, x, errors); };
+  return ReadFixedArray(value, path, count, count == 1 ? "number" : "numbers", item, out, errors);
+}
+
+Json RngToJson(const Rng& rng) {
+  Rng::State s = rng.GetState();
+  return Json::array({ToHex64(s.state), ToHex64(s.increment)});
+}
+
+bool RngFromJson(const Json& value, const std::string& path, Rng* out, Diagnostics* errors) {
+  std::uint64_t state = 0, increment = 0;
+  bool pair = value.is_array() && value.size() == 2 && value[0].is_string() && value[1].is_string();
+  if (pair && ParseHex64(value[0].get<std::string>(), &state) && ParseHex64(value[1].get<std::string>(), &increment) &&
+      (increment & 1) != 0) {
+    *out = Rng::FromState({state, increment});
+    return true;
+  }
+  std::string found = pair ? "" : ", found " + Described(value);
+  errors->push_back(PathError(path, "expected a generator state: [state, increment] as hex strings of 1 to 16 digits, "
+                                    "the increment odd" + found));
+  return false;
+}
+
+bool ObjectReader::Number(std::string_view key, double* out, double min, double max) {
+  const Json* v = Get(key);
+  return !v || NumberItem(*v, PathOf(key), min, max, out, errors_);
+}
+
 bool ObjectReader::Int(std::string_view key, int* out, int min, int max) {
+  std::int64_t v = 0;
+  const Json* j = Get(key);
+  if (!j) return true;
+  if (!IntegerItem(*j, PathOf(key), min, max, &v, errors_)) return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+bool ObjectReader::Int64(std::string_view key, std::int64_t* out, std::int64_t min, std::int64_t max) {
+  const Json* v = Get(key);
+  return !v || IntegerItem(*v, PathOf(key), min, max, out, errors_);
+}
+
+bool ObjectReader::Numbers(std::string_view key, std::size_t count, double* out, double min, double max) {
+  const Json* v = Get(key);
+  return !v || ReadNumbers(*v, PathOf(key), count, out, min, max, errors_);
+}
+
+bool ObjectReader::Ints(std::string_view key, std::size_t count, int* out, int min, int max) {
   const Json* v = Get(key);
   if (!v) return true;
-  if (!v->is_number_integer()) {
-    Error(key, "expected an integer, found " + std::string(v->is_number() ? "a fraction" : JsonTypeName(*v)));
+  auto item = [&](const Json& j, const std::string& at, int* x) {
+    std::int64_t wide = 0;
+    if (!IntegerItem(j, at, min, max, &wide, errors_)) return false;
+    *x = static_cast<int>(wide);
+    return true;
+  };
+  return ReadFixedArray(*v, PathOf(key), count, count == 1 ? "integer" : "integers", item, out, errors_);
+}
+
+bool ObjectReader::Generator(std::string_view key, Rng* out) {
+  const Json* v = Get(key);
+  return !v || RngFromJson(*v, PathOf(key), out, errors_);
+}
+
+bool ObjectReader::Array(std::string_view key, std::size_t count, std::string_view items, const Json** out) {
+  const Json* v = Get(key);
+  if (!v) return true;
+  if (!v->is_array() || v->size() != count) {
+    Error(key, "expected " + std::to_string(count) + " " + std::string(items) + ", found " + Described(*v));
     return false;
   }
-  bool inRange = v->is_number_unsigned()
-                     ? v->get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
-                           static_cast<std::int64_t>(v->get<std::uint64_t>()) >= min
-                     : v->get<std::int64_t>() >= min && v->get<std::int64_t>() <= max;
-  if (!inRange) {
-    Error(key, "value " + v->dump() + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    return false;
-  }
-  *out = static_cast<int>(v->get<std::int64_t>());
+  *out = v;
   return true;
 }
 

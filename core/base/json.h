@@ -4,10 +4,12 @@
 // than kMaxJsonDepth is rejected before nlohmann's parser sees the text (its dump, copy and ==
 // recurse and would overflow the stack on very deep documents). ObjectReader reads one object's
 // fields with range checks, reports each problem with its JSON path, and flags unknown keys
-// (errors for files, warnings for share links), so typos never pass silently.
+// (errors for files, warnings for share links), so typos never pass silently. Nothing here
+// throws: every typed read checks the JSON type and range first, and integers never wrap.
 #ifndef KGP_BASE_JSON_H
 #define KGP_BASE_JSON_H
 
+#include <cstdint>
 #include <limits>
 #include <set>
 #include <string>
@@ -16,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/diagnostic.h"
+#include "core/base/rng.h"
 
 namespace kgp::base {
 
@@ -59,6 +62,8 @@ class ObjectReader {
               double max = std::numeric_limits<double>::max());
   bool Int(std::string_view key, int* out, int min = std::numeric_limits<int>::min(),
            int max = std::numeric_limits<int>::max());
+  bool Int64(std::string_view key, std::int64_t* out, std::int64_t min = std::numeric_limits<std::int64_t>::min(),
+             std::int64_t max = std::numeric_limits<std::int64_t>::max());
   bool UInt64(std::string_view key, std::uint64_t* out);
   bool Bool(std::string_view key, bool* out);
   bool String(std::string_view key, std::string* out);
@@ -66,6 +71,17 @@ class ObjectReader {
   bool Pair(std::string_view key, double* x, double* y);
   /// One of `choices` (a string).
   bool Choice(std::string_view key, std::string* out, std::initializer_list<std::string_view> choices);
+  /// An array of exactly `count` finite numbers in [min, max], into out[0 .. count).
+  bool Numbers(std::string_view key, std::size_t count, double* out,
+               double min = -std::numeric_limits<double>::max(), double max = std::numeric_limits<double>::max());
+  /// An array of exactly `count` integers in [min, max], into out[0 .. count).
+  bool Ints(std::string_view key, std::size_t count, int* out, int min = std::numeric_limits<int>::min(),
+            int max = std::numeric_limits<int>::max());
+  /// A generator state written by RngToJson.
+  bool Generator(std::string_view key, Rng* out);
+  /// An array of exactly `count` elements, described as `items` in the error otherwise
+  /// ("expected 100 program texts, found an array of 50"); *out points at it.
+  bool Array(std::string_view key, std::size_t count, std::string_view items, const Json** out);
 
   /// Records an error about `key` (or about this object when key is empty).
   void Error(std::string_view key, std::string message);
@@ -89,6 +105,22 @@ class ObjectReader {
 
 /// Describes the JSON type of a value for messages ("a string", "an array", ...).
 std::string_view JsonTypeName(const Json& value);
+
+/// `value` as an integer in [min, max]; false, with *out unchanged, for anything else
+/// (another type, a fraction, an integer out of range: nothing wraps).
+bool IntegerIn(const Json& value, std::int64_t min, std::int64_t max, std::int64_t* out);
+
+/// The array `value` (at JSON path `path`) of exactly `count` finite numbers in [min, max],
+/// into out[0 .. count); false with located errors, and `out` unchanged, otherwise.
+bool ReadNumbers(const Json& value, const std::string& path, std::size_t count, double* out, double min, double max,
+                 Diagnostics* errors);
+
+/// A generator's state for snapshots: [state, increment] as 16-digit hex strings (JSON numbers
+/// cannot hold 64-bit integers exactly).
+Json RngToJson(const Rng& rng);
+/// Reads RngToJson output (the value at JSON path `path`); false with a located error, and
+/// *out unchanged, if it is anything else.
+bool RngFromJson(const Json& value, const std::string& path, Rng* out, Diagnostics* errors);
 
 }  // namespace kgp::base
 
