@@ -2,12 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
 
 #include "core/base/assert.h"
 #include "core/base/det_math.h"
 #include "core/gp/entropy.h"
 
 namespace kgp::exp {
+namespace {
+
+// Fitness figures stay finite: a sum or mean of (finite) fitness values that overflows is
+// clamped to +-DBL_MAX, so statistics, records and snapshots never hold inf or NaN (JSON cannot
+// carry them, and a snapshot holding them could not be resumed). Runs that never overflow get
+// the same numbers bit for bit.
+double Saturate(double x) {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (std::isnan(x)) return fitness::kWorstFitness;
+  return x > kMax ? kMax : (x < -kMax ? -kMax : x);
+}
+
+}  // namespace
 
 void SpareChampion(int champion, std::vector<Contestant>* ranked) {
   auto it = std::find_if(ranked->begin(), ranked->end(), [champion](const Contestant& c) { return c.index == champion; });
@@ -140,12 +156,12 @@ void Evolution::DrawContestants() {
 // A contestant's evaluation is over: its fitness enters the statistics and its record.
 void Evolution::ScoreContestant(Contestant* c) {
   Pending& p = pending_;
-  c->fitness = p.stepSum / params_.stepsPerEval;
+  c->fitness = Saturate(p.stepSum / params_.stepsPerEval);
   if (p.evaluations == 0 || c->fitness > p.stats.bestFitness) p.stats.bestFitness = c->fitness;
   p.fitnessSum += c->fitness;
   ++p.evaluations;
   Record& record = records_[static_cast<std::size_t>(c->index)];
-  record.sum += c->fitness;
+  record.sum = Saturate(record.sum + c->fitness);
   ++record.count;
 }
 
@@ -205,7 +221,7 @@ double Evolution::StandardizedFitness(int index) {
     in.speed = 0.5 * (m.left + m.right) * world_->Khepera().speedPerUnit;
     sum += fitness::EvaluateFitness(*fitness_, in, nullptr);
   }
-  return cases_.empty() ? 0 : sum / cases_.size();
+  return cases_.empty() ? 0 : Saturate(sum / cases_.size());
 }
 
 void Evolution::FinishGeneration(Stats* stats) {
@@ -256,7 +272,7 @@ bool Evolution::RunSteps(int maxSteps, Stats* finished, int* stepsTaken) {
   }
   if (stepsTaken) *stepsTaken = steps;
   if (p.tournament < tournaments) return false;
-  p.stats.avgFitness = p.evaluations > 0 ? p.fitnessSum / p.evaluations : 0;
+  p.stats.avgFitness = p.evaluations > 0 ? Saturate(p.fitnessSum / p.evaluations) : 0;
   FinishGeneration(&p.stats);
   ++generation_;
   *finished = std::move(p.stats);
@@ -272,27 +288,56 @@ Stats Evolution::RunGeneration() {
 }
 
 // --- Snapshots --------------------------------------------------------------------------------
+//
+// RestoreState is all or nothing in three stages. StageState reads and checks everything
+// without a lasting change: this object's fields, the world (World::CheckState), the length of
+// the saved population and each controller's state (tried and put back). Method::Load, all or
+// nothing itself, is then the only step left that can fail; after it, ApplyState commits the
+// world, the controllers and this object's fields, none of which can fail any more.
 
 namespace {
 
-base::Json RngJson(const base::Rng& rng) {
-  base::Rng::State s = rng.GetState();
-  return base::Json::array({base::ToHex64(s.state), base::ToHex64(s.increment)});
+using base::Diagnostics;
+using base::Json;
+using base::ObjectReader;
+
+constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;  // step counters (exact in JavaScript too)
+constexpr int kMaxEvaluations = 1 << 30;                    // per record; leaves room to count on
+
+// Controller has no check-only call; trying a state and putting the old one back is exact,
+// since a controller's SaveState/RestoreState round trip is.
+bool Accepts(sim::Controller* controller, const std::vector<double>& state) {
+  const std::vector<double> current = controller->SaveState();
+  const bool fits = controller->RestoreState(state);
+  const bool back = controller->RestoreState(current);
+  KGP_ASSERT(back);
+  (void)back;
+  return fits;
 }
 
-bool RngFrom(const base::Json* j, base::Rng* rng) {
-  std::uint64_t a = 0, b = 0;
-  if (!j || !j->is_array() || j->size() != 2 || !(*j)[0].is_string() || !(*j)[1].is_string() ||
-      !base::ParseHex64((*j)[0].get<std::string>(), &a) || !base::ParseHex64((*j)[1].get<std::string>(), &b))
-    return false;
-  *rng = base::Rng::FromState({a, b});
-  return true;
+// Diagnostics of a part read on its own (paths from its root), moved under `prefix`.
+void AddUnder(const std::string& prefix, Diagnostics inner, Diagnostics* errors) {
+  for (base::Diagnostic& d : inner) {
+    d.path = prefix + (d.path == "/" ? "" : d.path);
+    errors->push_back(std::move(d));
+  }
 }
 
 }  // namespace
 
-base::Json Evolution::RecordsJson() const {
-  base::Json sums = base::Json::array(), counts = base::Json::array();
+struct Evolution::StagedState {
+  int generation = 0;
+  base::Rng selection, rescue;
+  double rescueAnchor[2] = {};
+  std::int64_t rescueSince = 0, nonFinite = 0;
+  std::vector<Record> records;
+  std::vector<std::vector<double>> controllers;
+  const Json* world = nullptr;
+  const Json* method = nullptr;
+};
+
+Json Evolution::RecordsJson() const {
+  Json sums = Json::array(), counts = Json::array();
   for (const Record& r : records_) {
     sums.push_back(r.sum);
     counts.push_back(r.count);
@@ -300,27 +345,70 @@ base::Json Evolution::RecordsJson() const {
   return {{"sums", sums}, {"counts", counts}};
 }
 
-bool Evolution::RecordsFromJson(const base::Json* j) {
-  if (!j || !j->is_object() || j->find("sums") == j->end() || j->find("counts") == j->end()) return false;
-  const base::Json& sums = (*j)["sums"];
-  const base::Json& counts = (*j)["counts"];
-  if (!sums.is_array() || !counts.is_array() || sums.size() != records_.size() || counts.size() != records_.size())
-    return false;
-  std::vector<Record> records(records_.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    if (!sums[i].is_number() || !counts[i].is_number_integer() || counts[i].get<int>() < 0) return false;
-    records[i] = {sums[i].get<double>(), counts[i].get<int>()};
-  }
-  records_ = std::move(records);
-  return true;
+// "records": {"sums": [...], "counts": [...]}, one entry per individual.
+void Evolution::ReadRecords(ObjectReader* parent, StagedState* out) const {
+  const Json* j = parent->Get("records");
+  if (!j) return;
+  ObjectReader r(*j, parent->PathOf("records"), parent->Errors());
+  if (!r.Ok()) return;
+  r.Require("sums");
+  r.Require("counts");
+  const std::size_t n = static_cast<std::size_t>(params_.population);
+  std::vector<double> sums(n, 0.0);
+  std::vector<int> counts(n, 0);
+  const Json* array = nullptr;
+  if (r.Array("sums", n, "fitness sums (one per individual: evolution.population)", &array) && array)
+    r.Numbers("sums", n, sums.data());
+  if (r.Array("counts", n, "evaluation counts (one per individual: evolution.population)", &array) && array)
+    r.Ints("counts", n, counts.data(), 0, kMaxEvaluations);
+  out->records.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out->records[i] = {sums[i], counts[i]};
 }
 
-base::Json Evolution::SaveState() const {
-  base::Json others = base::Json::array();
+// "controllers": one state (an array of numbers) per other robot, each one its controller accepts.
+void Evolution::ReadControllers(ObjectReader* parent, StagedState* out) {
+  const Json* states = nullptr;
+  if (!parent->Array("controllers", others_.size(), "controller states (one per robot after the first)", &states) ||
+      !states)
+    return;
+  out->controllers.resize(others_.size());
+  for (std::size_t i = 0; i < others_.size(); ++i) {
+    const Json& j = (*states)[i];
+    const std::string path = base::JoinPath(parent->PathOf("controllers"), i);
+    const std::string expected = "expected the state of a " + others_[i]->Name() + " controller";
+    std::vector<double>& state = out->controllers[i];
+    if (!j.is_array()) {
+      parent->Errors()->push_back(base::PathError(path, expected + " (an array of numbers), found " +
+                                                            std::string(base::JsonTypeName(j))));
+      continue;
+    }
+    state.assign(j.size(), 0.0);
+    const double max = std::numeric_limits<double>::max();
+    if (base::ReadNumbers(j, path, state.size(), state.data(), -max, max, parent->Errors()) &&
+        !Accepts(others_[i], state))
+      parent->Errors()->push_back(base::PathError(path, expected + ", found one it does not accept"));
+  }
+}
+
+// The loop indexes records and tournaments by evolution.population: the saved population must
+// have that many individuals (Method::Load checks everything else about it).
+bool Evolution::CheckPopulationSize(const Json& method, const std::string& path, Diagnostics* errors) const {
+  auto population = method.is_object() ? method.find("population") : method.end();
+  if (!method.is_object() || population == method.end() || !population->is_array() ||
+      population->size() == static_cast<std::size_t>(params_.population))
+    return true;
+  errors->push_back(base::PathError(path + "/population", "expected " + std::to_string(params_.population) +
+                                                              " program texts (evolution.population), found " +
+                                                              std::to_string(population->size())));
+  return false;
+}
+
+Json Evolution::SaveState() const {
+  Json others = Json::array();
   for (const sim::Controller* c : others_) others.push_back(c->SaveState());
   return {{"generation", generation_},
-          {"selection_rng", RngJson(selection_)},
-          {"rescue_rng", RngJson(rescueRng_)},
+          {"selection_rng", base::RngToJson(selection_)},
+          {"rescue_rng", base::RngToJson(rescueRng_)},
           {"rescue_anchor", {rescueAnchor_.x, rescueAnchor_.y}},
           {"rescue_since", rescueSince_},
           {"nonfinite", nonFinite_.count},
@@ -330,51 +418,60 @@ base::Json Evolution::SaveState() const {
           {"controllers", others}};
 }
 
-bool Evolution::RestoreState(const base::Json& state, base::Diagnostics* errors) {
-  auto fail = [&](const std::string& path, const std::string& message) {
-    errors->push_back(base::PathError(path, message));
-    return false;
-  };
-  auto get = [&](const char* key) -> const base::Json* {
-    auto it = state.find(key);
-    return it == state.end() ? nullptr : &*it;
-  };
-  if (!state.is_object()) return fail("/", "expected an object");
-  const base::Json* gen = get("generation");
-  const base::Json* anchor = get("rescue_anchor");
-  const base::Json* since = get("rescue_since");
-  const base::Json* nonFinite = get("nonfinite");
-  const base::Json* others = get("controllers");
-  base::Rng selection, rescue;
-  if (!gen || !gen->is_number_integer() || gen->get<int>() < 0) return fail("/generation", "expected an integer");
-  if (!RngFrom(get("selection_rng"), &selection)) return fail("/selection_rng", "expected a generator state");
-  if (!RngFrom(get("rescue_rng"), &rescue)) return fail("/rescue_rng", "expected a generator state");
-  if (!anchor || !anchor->is_array() || anchor->size() != 2 || !(*anchor)[0].is_number() || !(*anchor)[1].is_number())
-    return fail("/rescue_anchor", "expected [x, y]");
-  if (!since || !since->is_number_integer()) return fail("/rescue_since", "expected an integer");
-  if (!nonFinite || !nonFinite->is_number_integer()) return fail("/nonfinite", "expected an integer");
-  if (!RecordsFromJson(get("records"))) return fail("/records", "expected {sums, counts} for every individual");
-  if (!others || !others->is_array() || others->size() != others_.size())
-    return fail("/controllers", "expected " + std::to_string(others_.size()) + " controller states");
-  const base::Json* world = get("world");
-  const base::Json* method = get("method");
-  if (!world || !world_->RestoreState(*world, "/world", errors)) return world ? false : fail("/world", "missing");
-  if (!method || !method_->Load(*method, errors)) return method ? false : fail("/method", "missing");
+bool Evolution::StageState(const Json& state, const std::string& path, int generation, Diagnostics* errors,
+                           StagedState* out) {
+  const std::size_t before = errors->size();
+  ObjectReader r(state, path, errors);
+  if (!r.Ok()) return false;
+  for (const char* key : {"generation", "selection_rng", "rescue_rng", "rescue_anchor", "rescue_since", "nonfinite",
+                          "records", "world", "method", "controllers"})
+    r.Require(key);
+  if (r.Int("generation", &out->generation, 0) && r.Has("generation") && out->generation != generation)
+    r.Error("generation", "expected " + std::to_string(generation) + " (the generation of the enclosing document), found " +
+                              std::to_string(out->generation));
+  r.Generator("selection_rng", &out->selection);
+  r.Generator("rescue_rng", &out->rescue);
+  r.Numbers("rescue_anchor", 2, out->rescueAnchor);
+  r.Int64("rescue_since", &out->rescueSince, 0, kMaxCount);
+  r.Int64("nonfinite", &out->nonFinite, 0, kMaxCount);
+  ReadRecords(&r, out);
+  ReadControllers(&r, out);
+  if ((out->world = r.Get("world"))) world_->CheckState(*out->world, r.PathOf("world"), errors);
+  if ((out->method = r.Get("method"))) CheckPopulationSize(*out->method, r.PathOf("method"), errors);
+  r.Finish();
+  return !base::HasErrorsSince(*errors, before);
+}
+
+void Evolution::ApplyState(StagedState&& staged) {
+  Diagnostics unexpected;
+  const bool restored = world_->RestoreState(*staged.world, "", &unexpected);
+  KGP_ASSERT(restored);  // StageState checked it
+  (void)restored;
   for (std::size_t i = 0; i < others_.size(); ++i) {
-    const base::Json& c = (*others)[i];
-    std::vector<double> values;
-    for (const auto& v : c)
-      if (v.is_number()) values.push_back(v.get<double>());
-    if (!c.is_array() || values.size() != c.size() || !others_[i]->RestoreState(values))
-      return fail("/controllers/" + std::to_string(i), "malformed controller state");
+    const bool fits = others_[i]->RestoreState(staged.controllers[i]);
+    KGP_ASSERT(fits);
+    (void)fits;
   }
-  generation_ = gen->get<int>();
+  generation_ = staged.generation;
   pending_ = Pending{};
-  selection_ = selection;
-  rescueRng_ = rescue;
-  rescueAnchor_ = {(*anchor)[0].get<double>(), (*anchor)[1].get<double>()};
-  rescueSince_ = since->get<std::int64_t>();
-  nonFinite_.count = nonFinite->get<std::int64_t>();
+  selection_ = staged.selection;
+  rescueRng_ = staged.rescue;
+  rescueAnchor_ = {staged.rescueAnchor[0], staged.rescueAnchor[1]};
+  rescueSince_ = staged.rescueSince;
+  nonFinite_.count = staged.nonFinite;
+  records_ = std::move(staged.records);
+}
+
+bool Evolution::RestoreState(const Json& state, const std::string& path, int generation, Diagnostics* errors) {
+  StagedState staged;
+  if (!StageState(state, path, generation, errors, &staged)) return false;
+  Diagnostics methodErrors;
+  if (!method_->Load(*staged.method, &methodErrors)) {
+    AddUnder(base::JoinPath(path, "method"), std::move(methodErrors), errors);
+    return false;
+  }
+  KGP_ASSERT(method_->PopulationSize() == params_.population);
+  ApplyState(std::move(staged));
   return true;
 }
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/base/json.h"
@@ -95,9 +96,15 @@ class Evolution {
   /// Non-finite fitness values met so far, with the first one explained.
   const fitness::NonFiniteReport& NonFinite() const { return nonFinite_; }
 
-  /// Everything needed to continue the run exactly (taken between generations).
+  /// Everything needed to continue the run exactly (taken between generations): the loop's
+  /// own state, the world's, the population (Method::Save) and the other robots' controllers.
   base::Json SaveState() const;
-  bool RestoreState(const base::Json& state, base::Diagnostics* errors);
+  /// Restores SaveState() output (the object at JSON path `path`), which must be at generation
+  /// `generation` (the caller's records say so) and hold evolution.population individuals.
+  /// All or nothing: false, with errors naming JSON paths under `path` and saying what was
+  /// expected, and this object, its method, its world and its controllers unchanged, if any
+  /// part of it is wrong. A generation that RunSteps had begun is dropped on success.
+  bool RestoreState(const base::Json& state, const std::string& path, int generation, base::Diagnostics* errors);
 
  private:
   // The generation in progress, so that RunSteps can stop after any control step.
@@ -121,7 +128,13 @@ class Evolution {
   void MaybeRescue(Stats* stats);
   void FinishGeneration(Stats* stats);
   base::Json RecordsJson() const;
-  bool RecordsFromJson(const base::Json* j);
+  struct StagedState;  // a checked SaveState() document (evolution.cpp)
+  bool StageState(const base::Json& state, const std::string& path, int generation, base::Diagnostics* errors,
+                  StagedState* out);
+  void ReadRecords(base::ObjectReader* parent, StagedState* out) const;
+  void ReadControllers(base::ObjectReader* parent, StagedState* out);
+  bool CheckPopulationSize(const base::Json& method, const std::string& path, base::Diagnostics* errors) const;
+  void ApplyState(StagedState&& staged);
 
   EvolutionParams params_;
   gp::Method* method_;

@@ -102,35 +102,61 @@ base::Json Run::Snapshot() const {
           {"history", history}};
 }
 
-bool Run::Resume(const base::Json& snapshot, base::Diagnostics* errors) {
-  auto fail = [&](const std::string& path, const std::string& message) {
-    errors->push_back(base::PathError(path, message));
-    return false;
-  };
-  if (!snapshot.is_object() || snapshot.value("kgp", "") != kSnapshotKind)
-    return fail("/kgp", "not a snapshot/1 document");
-  auto history = snapshot.find("history");
-  auto evolution = snapshot.find("evolution");
-  if (history == snapshot.end() || !history->is_array()) return fail("/history", "expected an array");
-  if (evolution == snapshot.end()) return fail("/evolution", "missing");
-  std::vector<exp::Stats> rows;
+namespace {
+
+// "history": the statistics rows of generations 0 .. generation - 1, in order, into *rows.
+void ReadHistory(base::ObjectReader* r, int generation, std::vector<exp::Stats>* rows) {
+  const base::Json* history = r->Get("history");
+  if (!history) return;
+  if (!history->is_array()) {
+    r->Error("history", "expected an array of statistics rows, found " + std::string(base::JsonTypeName(*history)));
+    return;
+  }
+  if (history->size() != static_cast<std::size_t>(generation)) {
+    r->Error("history", "holds " + std::to_string(history->size()) + " rows for generation " + std::to_string(generation));
+    return;
+  }
   for (std::size_t i = 0; i < history->size(); ++i) {
     exp::Stats s;
-    if (!exp::StatsFromJson((*history)[i], base::JoinPath("/history", i), &s, errors)) return false;
-    rows.push_back(std::move(s));
+    const std::string path = base::JoinPath(r->PathOf("history"), i);
+    if (!exp::StatsFromJson((*history)[i], path, &s, r->Errors())) continue;
+    if (s.generation != static_cast<int>(i))
+      r->Errors()->push_back(base::PathError(path + "/generation", "expected " + std::to_string(i) +
+                                                                       " (rows are in order), found " +
+                                                                       std::to_string(s.generation)));
+    rows->push_back(std::move(s));
   }
-  evolution_->Initialize();  // the population's shape; Load replaces it
-  base::Diagnostics inner;
-  if (!evolution_->RestoreState(*evolution, &inner)) {
-    for (base::Diagnostic& d : inner) {
-      d.path = "/evolution" + d.path;
-      errors->push_back(d);
-    }
-    return false;
-  }
-  if (static_cast<std::size_t>(evolution_->Generation()) != rows.size())
-    return fail("/history", "holds " + std::to_string(rows.size()) + " rows for generation " +
-                                std::to_string(evolution_->Generation()));
+}
+
+// The snapshot's own keys: its kind, its generation and the history (into *rows); *evolution
+// points at the evolution state. Changes nothing.
+bool ReadSnapshot(const base::Json& snapshot, std::vector<exp::Stats>* rows, int* generation,
+                  const base::Json** evolution, base::Diagnostics* errors) {
+  const std::size_t before = errors->size();
+  base::ObjectReader r(snapshot, "", errors);
+  if (!r.Ok()) return false;
+  for (const char* key : {"kgp", "generation", "evolution", "history"}) r.Require(key);
+  std::string kind = kSnapshotKind;
+  if (r.String("kgp", &kind) && kind != kSnapshotKind)
+    r.Error("kgp", "expected \"" + std::string(kSnapshotKind) + "\", found \"" + kind + "\"");
+  if (r.Int("generation", generation, 0) && r.Has("generation")) ReadHistory(&r, *generation, rows);
+  else r.Get("history");  // not also reported as unknown
+  *evolution = r.Get("evolution");
+  r.Finish();
+  return !base::HasErrorsSince(*errors, before);
+}
+
+}  // namespace
+
+// All or nothing: the snapshot's own keys are read into temporaries, and Evolution::RestoreState
+// (all or nothing itself: it restores the evolution, the method's population, the world and the
+// controllers, or none of them) is the last step that can fail. Only then does the history change.
+bool Run::Resume(const base::Json& snapshot, base::Diagnostics* errors) {
+  std::vector<exp::Stats> rows;
+  int generation = 0;
+  const base::Json* evolution = nullptr;
+  if (!ReadSnapshot(snapshot, &rows, &generation, &evolution, errors)) return false;
+  if (!evolution_->RestoreState(*evolution, "/evolution", generation, errors)) return false;
   history_ = std::move(rows);
   return true;
 }

@@ -69,7 +69,10 @@ class Run {
   /// The state between generations, enough to continue exactly (with the history so far);
   /// a generation that RunSteps has begun is not included.
   base::Json Snapshot() const;
-  /// Continues from a Snapshot() of a run of the same experiment.
+  /// Continues from a Snapshot() of a run of the same experiment (a generation RunSteps had
+  /// begun is dropped). All or nothing: false, with errors naming the JSON path of each bad
+  /// value and what was expected, and the run exactly as before the call (its evolution, the
+  /// method's population, the world and the history), if any part of the snapshot is wrong.
   bool Resume(const base::Json& snapshot, base::Diagnostics* errors);
 
  private:

@@ -50,11 +50,12 @@ bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, bas
   {
     base::ObjectReader r(j, path, errors);
     if (!r.Ok()) return false;
+    const base::Json keys = StatsToJson(s);  // every key StatsToJson writes is required
+    for (auto it = keys.begin(); it != keys.end(); ++it) r.Require(it.key());
     r.Int("generation", &s.generation, 0);
     r.Number("best_fitness", &s.bestFitness, -std::numeric_limits<double>::max());
     r.Number("avg_fitness", &s.avgFitness, -std::numeric_limits<double>::max());
-    double collisions = 0, rescues = 0, nonFinite = 0;
-    r.Number("collisions", &collisions, 0);
+    r.Int64("collisions", &s.collisions, 0);
     r.Number("avg_size", &s.avgSize, 0);
     r.Number("avg_sc", &s.avgSc, 0);
     r.Number("avg_ec", &s.avgEc, 0);
@@ -63,13 +64,10 @@ bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, bas
     r.Number("modules", &s.method.modulesPerIndividual, 0);
     r.Number("function_set", &s.method.functionSetSize, 0);
     r.Number("epochs", &s.method.epochs, 0);
-    r.Number("rescues", &rescues, 0);
-    r.Number("nonfinite", &nonFinite, 0);
+    r.Int64("rescues", &s.rescues, 0);
+    r.Int64("nonfinite", &s.nonFinite, 0);
     r.Int("behaviour", &s.behaviour, 0, 3);
     r.String("best_program", &s.bestProgram);
-    s.collisions = static_cast<std::int64_t>(collisions);
-    s.rescues = static_cast<std::int64_t>(rescues);
-    s.nonFinite = static_cast<std::int64_t>(nonFinite);
   }
   if (base::HasErrorsSince(*errors, before)) return false;
   *out = std::move(s);

@@ -36,8 +36,8 @@ std::string StatsCsvHeader();
 std::string StatsCsvRow(const Stats& s);
 /// One row as a JSON object (with the best program).
 base::Json StatsToJson(const Stats& s);
-/// Reads StatsToJson back (the object at JSON path `path`); false with located errors, and
-/// *out unchanged, if it is malformed.
+/// Reads StatsToJson back (the object at JSON path `path`; every key required); false with
+/// located errors, and *out unchanged, if it is malformed.
 bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, base::Diagnostics* errors);
 
 

@@ -127,8 +127,12 @@ class World {
   /// The dynamic state (poses, sensors, counters, noise generator states, box motion) as JSON.
   base::Json SaveState() const;
   /// Restores SaveState() output into a world built from the same definition, then calls
-  /// ResetPhysics(); false with errors (naming JSON paths under `path`) if it does not fit.
+  /// ResetPhysics(). All or nothing: false, with errors naming JSON paths under `path` and
+  /// saying what was expected, and the world unchanged, if any part of it does not fit.
   bool RestoreState(const base::Json& state, const std::string& path, base::Diagnostics* errors);
+  /// Checks `state` exactly as RestoreState would, changing nothing: true means RestoreState
+  /// of the same state will succeed (callers restoring several parts check them all first).
+  bool CheckState(const base::Json& state, const std::string& path, base::Diagnostics* errors) const;
   /// A hash of the whole dynamic state (poses, sensors, counters, boxes): equal hashes mean
   /// bit-identical simulations.
   std::uint64_t StateHash() const;
@@ -136,6 +140,10 @@ class World {
   struct Impl;
 
  private:
+  struct StagedState;  // a checked SaveState() document (world_state.cpp)
+  bool StageState(const base::Json& state, const std::string& path, base::Diagnostics* errors,
+                  StagedState* out) const;
+  void ApplyState(StagedState&& staged);
   void RefreshAfterEdit();
   void ApplyMotorNoise();
   bool PlanPhysics();

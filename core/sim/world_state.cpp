@@ -1,5 +1,6 @@
 // Saving and restoring sim::World's dynamic state (evolution snapshots), and rebuilding Box2D.
 #include <algorithm>
+#include <type_traits>
 
 #include "core/base/det_math.h"
 #include "core/sim/detail/physics.h"
@@ -7,41 +8,27 @@
 #include "core/sim/detail/world_impl.h"
 
 namespace kgp::sim {
+
+// A SaveState() document read and checked, ready to apply: copies of the slots with the saved
+// values in place.
+struct World::StagedState {
+  WorldCounters counters;
+  std::vector<RobotSlot> robots;
+  std::vector<ObjectSlot> objects;
+  std::vector<double> boxMotion;  // vx, vy, omega for each entry of Objects() (boxes only)
+};
+
 namespace {
 
+using base::Diagnostics;
 using base::Json;
+using base::ObjectReader;
 
-Json RngToJson(const base::Rng& rng) {
-  base::Rng::State s = rng.GetState();
-  return Json::array({base::ToHex64(s.state), base::ToHex64(s.increment)});
-}
-
-bool RngFromJson(const Json& j, base::Rng* rng) {
-  std::uint64_t state = 0, increment = 0;
-  if (!j.is_array() || j.size() != 2 || !j[0].is_string() || !j[1].is_string() ||
-      !base::ParseHex64(j[0].get<std::string>(), &state) || !base::ParseHex64(j[1].get<std::string>(), &increment))
-    return false;
-  *rng = base::Rng::FromState({state, increment});
-  return true;
-}
-
-bool Numbers(const Json& j, std::size_t n, double* out) {
-  if (!j.is_array() || j.size() != n) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!j[i].is_number()) return false;
-    out[i] = j[i].get<double>();
-  }
-  return true;
-}
-
-bool Readings(const Json& j, std::int32_t* out) {
-  if (!j.is_array() || j.size() != kSensorCount) return false;
-  for (int i = 0; i < kSensorCount; ++i) {
-    if (!j[i].is_number_integer()) return false;
-    out[i] = j[i].get<std::int32_t>();
-  }
-  return true;
-}
+// Bounds on restored values: far beyond anything a run reaches, yet small enough that nothing
+// computed from them overflows (grid cells, Box2D, the deterministic sin/cos).
+constexpr double kMaxMagnitude = 1e6;  // positions (mm), angles (rad or deg), speeds, commands
+constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;  // step and collision counters
+static_assert(std::is_same_v<std::int32_t, int>, "sensor readings are read as ints");
 
 Json RobotToJson(const RobotSlot& s) {
   const RobotState& r = s.state;
@@ -59,34 +46,64 @@ Json RobotToJson(const RobotSlot& s) {
           {"ir", ir},
           {"light", light},
           {"clearance", s.clearance},
-          {"rng", Json::array({RngToJson(s.motorRng), RngToJson(s.irRng), RngToJson(s.lightRng)})}};
+          {"rng", Json::array({base::RngToJson(s.motorRng), base::RngToJson(s.irRng), base::RngToJson(s.lightRng)})}};
 }
 
-bool RobotFromJson(const Json& j, RobotSlot* s) {
-  if (!j.is_object()) return false;
-  RobotState& r = s->state;
-  double pose[3], command[2], wheels[2];
-  auto has = [&](const char* key) { return j.find(key) != j.end(); };
+// The robot's three noise generators: "rng": [motor, IR, light].
+void ReadRobotGenerators(ObjectReader& r, RobotSlot* s) {
+  const Json* states = nullptr;
+  if (!r.Array("rng", 3, "generator states (motor, IR, light)", &states) || !states) return;
+  base::Rng* generators[] = {&s->motorRng, &s->irRng, &s->lightRng};
+  for (std::size_t i = 0; i < 3; ++i)
+    base::RngFromJson((*states)[i], base::JoinPath(r.PathOf("rng"), i), generators[i], r.Errors());
+}
+
+// One robot's RobotToJson into *s (a staged copy: on errors the caller drops it).
+bool ReadRobot(const Json& j, const std::string& path, RobotSlot* s, Diagnostics* errors) {
+  const std::size_t before = errors->size();
+  ObjectReader r(j, path, errors);
+  if (!r.Ok()) return false;
   for (const char* key : {"pose", "command", "wheels", "distance", "collisions", "collided", "ir", "light",
                           "clearance", "rng"})
-    if (!has(key)) return false;
-  if (!Numbers(j["pose"], 3, pose) || !Numbers(j["command"], 2, command) || !Numbers(j["wheels"], 2, wheels) ||
-      !j["distance"].is_number() || !j["collisions"].is_number_integer() || !j["collided"].is_boolean() ||
-      !j["clearance"].is_number() || !Readings(j["ir"], r.sensors.ir) || !Readings(j["light"], r.sensors.light))
-    return false;
-  const Json& rng = j["rng"];
-  if (!rng.is_array() || rng.size() != 3 || !RngFromJson(rng[0], &s->motorRng) || !RngFromJson(rng[1], &s->irRng) ||
-      !RngFromJson(rng[2], &s->lightRng))
-    return false;
-  r.pose = {{pose[0], pose[1]}, pose[2]};
-  r.command = {command[0], command[1]};
-  r.wheelSpeed[0] = wheels[0];
-  r.wheelSpeed[1] = wheels[1];
-  r.distance = j["distance"].get<double>();
-  r.collisions = j["collisions"].get<std::int64_t>();
-  r.collided = j["collided"].get<bool>();
-  s->clearance = j["clearance"].get<double>();
-  return true;
+    r.Require(key);
+  RobotState& st = s->state;
+  double pose[3] = {st.pose.pos.x, st.pose.pos.y, st.pose.heading};
+  double command[2] = {st.command.left, st.command.right};
+  r.Numbers("pose", 3, pose, -kMaxMagnitude, kMaxMagnitude);
+  r.Numbers("command", 2, command, -kMaxMagnitude, kMaxMagnitude);
+  r.Numbers("wheels", 2, st.wheelSpeed, -kMaxMagnitude, kMaxMagnitude);
+  r.Number("distance", &st.distance, 0);
+  r.Int64("collisions", &st.collisions, 0, kMaxCount);
+  r.Bool("collided", &st.collided);
+  r.Ints("ir", kSensorCount, st.sensors.ir, 0, kIrMax);
+  r.Ints("light", kSensorCount, st.sensors.light, 0, kIrMax);
+  r.Number("clearance", &s->clearance);
+  ReadRobotGenerators(r, s);
+  r.Finish();
+  st.pose = {{pose[0], pose[1]}, pose[2]};
+  st.command = {command[0], command[1]};
+  return !base::HasErrorsSince(*errors, before);
+}
+
+// One object's {pos, angle, velocity (boxes only)} into *o (a staged copy of slot `slot`) and
+// motion[0 .. 3).
+bool ReadObject(const Json& j, const std::string& path, int slot, ObjectSlot* o, double* motion, Diagnostics* errors) {
+  const std::size_t before = errors->size();
+  ObjectReader r(j, path, errors);
+  if (!r.Ok()) return false;
+  const bool box = o->def.type == ObjectType::kBox;
+  r.Require("pos");
+  r.Require("angle");
+  if (box) r.Require("velocity");
+  double pos[2] = {o->def.pos.x, o->def.pos.y};
+  r.Numbers("pos", 2, pos, -kMaxMagnitude, kMaxMagnitude);
+  r.Number("angle", &o->def.angle, -kMaxMagnitude, kMaxMagnitude);
+  if (box) r.Numbers("velocity", 3, motion, -kMaxMagnitude, kMaxMagnitude);
+  r.Finish();  // "velocity" on anything but a box is an unknown key
+  o->def.pos = {pos[0], pos[1]};
+  o->solid = MakeSolid(o->def);
+  o->solid.object = slot;
+  return !base::HasErrorsSince(*errors, before);
 }
 
 }  // namespace
@@ -134,55 +151,53 @@ Json World::SaveState() const {
           {"objects", objects}};
 }
 
-bool World::RestoreState(const Json& state, const std::string& path, base::Diagnostics* errors) {
-  auto fail = [&](const std::string& where, const std::string& message) {
-    errors->push_back(base::PathError(path + where, message));
-    return false;
-  };
-  if (!state.is_object()) return fail("", "expected an object");
-  for (const char* key : {"steps", "physics_steps", "physics_robot_steps"})
-    if (state.find(key) == state.end() || !state[key].is_number_integer()) return fail(std::string("/") + key, "expected an integer");
+bool World::StageState(const Json& state, const std::string& path, Diagnostics* errors, StagedState* out) const {
+  const std::size_t before = errors->size();
   const std::vector<ObjectId> objects = Objects();
-  const Json* robots = state.find("robots") != state.end() ? &state["robots"] : nullptr;
-  const Json* items = state.find("objects") != state.end() ? &state["objects"] : nullptr;
-  if (!robots || !robots->is_array() || robots->size() != robotOrder_.size())
-    return fail("/robots", "expected " + std::to_string(robotOrder_.size()) + " robots, as in the world");
-  if (!items || !items->is_array() || items->size() != objects.size())
-    return fail("/objects", "expected " + std::to_string(objects.size()) + " objects, as in the world");
+  *out = {counters_, impl_->robots, impl_->objects, std::vector<double>(objects.size() * 3, 0.0)};
+  ObjectReader r(state, path, errors);
+  if (!r.Ok()) return false;
+  for (const char* key : {"steps", "physics_steps", "physics_robot_steps", "robots", "objects"}) r.Require(key);
+  r.Int64("steps", &out->counters.steps, 0, kMaxCount);
+  r.Int64("physics_steps", &out->counters.physicsSteps, 0, kMaxCount);
+  r.Int64("physics_robot_steps", &out->counters.physicsRobotSteps, 0, kMaxCount);
+  const Json* robots = nullptr;
+  const Json* items = nullptr;
+  if (r.Array("robots", robotOrder_.size(), "robot states (one per robot of the world)", &robots) && robots)
+    for (std::size_t i = 0; i < robotOrder_.size(); ++i)
+      ReadRobot((*robots)[i], base::JoinPath(r.PathOf("robots"), i), &out->robots[robotOrder_[i].index], errors);
+  if (r.Array("objects", objects.size(), "object states (one per object of the world)", &items) && items)
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      ReadObject((*items)[i], base::JoinPath(r.PathOf("objects"), i), static_cast<int>(objects[i].index),
+                 &out->objects[objects[i].index], &out->boxMotion[i * 3], errors);
+  r.Finish();
+  return !base::HasErrorsSince(*errors, before);
+}
+
+void World::ApplyState(StagedState&& staged) {
   Impl& w = *impl_;
-  std::vector<RobotSlot> saved = w.robots;  // restore into copies: all or nothing
-  for (std::size_t i = 0; i < robotOrder_.size(); ++i)
-    if (!RobotFromJson((*robots)[i], &saved[robotOrder_[i].index])) return fail("/robots/" + std::to_string(i), "malformed robot state");
-  std::vector<ObjectSlot> objectSlots = w.objects;
-  std::vector<double> boxMotion(objects.size() * 3, 0.0);
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Json& j = (*items)[i];
-    ObjectSlot& o = objectSlots[objects[i].index];
-    double pos[2], angle = 0;
-    if (!j.is_object() || j.find("pos") == j.end() || !Numbers(j["pos"], 2, pos) || j.find("angle") == j.end() ||
-        !j["angle"].is_number())
-      return fail("/objects/" + std::to_string(i), "malformed object state");
-    angle = j["angle"].get<double>();
-    if (o.def.type == ObjectType::kBox &&
-        (j.find("velocity") == j.end() || !Numbers(j["velocity"], 3, &boxMotion[i * 3])))
-      return fail("/objects/" + std::to_string(i) + "/velocity", "expected [vx, vy, omega]");
-    o.def.pos = {pos[0], pos[1]};
-    o.def.angle = angle;
-    o.solid = MakeSolid(o.def);
-    o.solid.object = static_cast<int>(objects[i].index);
-  }
-  w.robots = std::move(saved);
-  w.objects = std::move(objectSlots);
-  counters_.steps = state["steps"].get<std::int64_t>();
-  counters_.physicsSteps = state["physics_steps"].get<std::int64_t>();
-  counters_.physicsRobotSteps = state["physics_robot_steps"].get<std::int64_t>();
+  w.robots = std::move(staged.robots);
+  w.objects = std::move(staged.objects);
+  counters_ = staged.counters;
   w.grid.Build(def_.size, w.objects);
   ResetPhysics();
+  const std::vector<ObjectId> objects = Objects();
+  const std::vector<double>& motion = staged.boxMotion;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const ObjectSlot& o = w.objects[objects[i].index];
-    if (o.def.type == ObjectType::kBox)
-      w.physics->SetVelocity(o.body, {boxMotion[i * 3], boxMotion[i * 3 + 1]}, boxMotion[i * 3 + 2]);
+    if (o.def.type == ObjectType::kBox) w.physics->SetVelocity(o.body, {motion[i * 3], motion[i * 3 + 1]}, motion[i * 3 + 2]);
   }
+}
+
+bool World::CheckState(const Json& state, const std::string& path, Diagnostics* errors) const {
+  StagedState staged;
+  return StageState(state, path, errors, &staged);
+}
+
+bool World::RestoreState(const Json& state, const std::string& path, Diagnostics* errors) {
+  StagedState staged;
+  if (!StageState(state, path, errors, &staged)) return false;
+  ApplyState(std::move(staged));
   return true;
 }
 

@@ -87,6 +87,29 @@ run run --resume "$tmp/killed" --quiet
 check "resume after a kill exits 0" $([ $rc = 0 ] && echo 0 || echo 1)
 check "resume after a kill gives byte-identical outputs" $(diff -r "$tmp/whole" "$tmp/killed" >/dev/null && echo 0 || echo 1)
 
+# A corrupted newest snapshot: exit 2, the file and the field on stderr, the run folder untouched.
+listing() { (cd "$1" && find . -type f | sort | xargs sha256sum); }
+cp -r "$tmp/runA" "$tmp/corrupt"
+snap="$tmp/corrupt/snapshots/gen-000006.json"
+cp "$snap" "$tmp/good-snapshot.json"
+sed -i 's|^  "kgp": "snapshot/1"|  "kgp": 5|' "$snap"
+before=$(listing "$tmp/corrupt")
+run run --resume "$tmp/corrupt" --quiet
+check "resume from a snapshot whose kgp is 5 exits 2 naming the file and the field" $([ $rc = 2 ] &&
+  grep -qF "$snap: /kgp: expected a string, found a number" <<<"$err" && echo 0 || echo 1)
+check "resume from a snapshot whose kgp is 5 leaves the run folder byte-identical" $([ "$(listing "$tmp/corrupt")" = "$before" ] && echo 0 || echo 1)
+# Keep the first 10 of the 20 program texts (one per line in the snapshot's layout).
+awk '/"population": \[/ { print; inside = 1; n = 0; next }
+     inside && /^ *\]/ { inside = 0 }
+     inside { if (++n < 10) print; else if (n == 10) { sub(/,$/, ""); print }; next }
+     { print }' "$tmp/good-snapshot.json" >"$snap"
+before=$(listing "$tmp/corrupt")
+run run --resume "$tmp/corrupt" --quiet
+check "resume from a snapshot with half the population exits 2 naming the file and the field" $([ $rc = 2 ] &&
+  grep -qF "$snap: /evolution/method/population: expected 20 program texts (evolution.population), found 10" <<<"$err" &&
+  echo 0 || echo 1)
+check "resume from a snapshot with half the population leaves the run folder byte-identical" $([ "$(listing "$tmp/corrupt")" = "$before" ] && echo 0 || echo 1)
+
 printf '{"kgp": "experiment/1", "world": "../worlds/obstacle_arena.json", "task": {"fitness": "../fitness/obstacle_avoidance.fit"}, "evolution": {"populaton": 10}}' >assets/experiments/.bad-test.json
 run run assets/experiments/.bad-test.json --out "$tmp/never"
 rm -f assets/experiments/.bad-test.json

@@ -59,7 +59,20 @@ TEST_CASE("restoring a state that does not fit the world fails cleanly", "[sim][
   base::Json broken = state;
   broken["robots"][1]["pose"] = "here";
   CHECK_FALSE(world.RestoreState(broken, "/world", &ds));
-  CHECK(ds.back().path == "/world/robots/1");
+  CHECK(ds.back().path == "/world/robots/1/pose");
+  CHECK(ds.back().message == "expected an array of 3 numbers, found a string");
+  // A robot that is fine, then one that is not: neither is restored.
+  base::Json late = state;
+  late["robots"][0]["distance"] = 123.0;
+  late["robots"][2]["ir"][7] = 1024;
+  CHECK_FALSE(world.RestoreState(late, "/world", &ds));
+  CHECK(ds.back().path == "/world/robots/2/ir/7");
+  CHECK(ds.back().message == "value 1024 is out of range [0, 1023]");
+  base::Json box = state;
+  box["objects"][0]["velocity"] = {0, 0, 0};  // object 0 is not a box
+  CHECK_FALSE(world.CheckState(box, "/world", &ds));
+  CHECK(ds.back().path == "/world/objects/0/velocity");
+  CHECK(ds.back().message == "unknown key 'velocity'");
   CHECK_FALSE(world.RestoreState(base::Json::array(), "/world", &ds));
   // The failed restores left the world as it was.
   CHECK(world.SaveState() == state);
