@@ -30,10 +30,12 @@ std::size_t FindTooDeep(std::string_view text) {
 
 // nlohmann's messages read "[json.exception.parse_error.101] parse error at line 1, column 5:
 // syntax error while parsing value - invalid literal; last read: 'tru'"; keep what follows the
-// position, since we print our own.
+// position, since we print our own. A number too large for a double has no position:
+// "[json.exception.out_of_range.406] number overflow parsing '1e400'"; keep what follows the tag.
 std::string CleanParseMessage(const std::string& what) {
-  std::size_t colon = what.find(": ");
-  std::string msg = colon == std::string::npos ? what : what.substr(colon + 2);
+  std::size_t colon = what.find(": "), tag = what.find("] ");
+  std::string msg = colon != std::string::npos ? what.substr(colon + 2)
+                                               : (tag != std::string::npos ? what.substr(tag + 2) : what);
   const std::string_view prefix = "syntax error while parsing ";
   if (msg.rfind(prefix, 0) == 0) msg = "invalid JSON: expected " + msg.substr(prefix.size());
   return msg;

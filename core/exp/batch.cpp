@@ -342,7 +342,8 @@ bool BestIsFinal(std::string_view bestJsonText, int generations) {
   base::Diagnostics ignored;
   if (!base::ParseJson(bestJsonText, &doc, &ignored) || !doc.is_object()) return false;
   auto g = doc.find("generation");
-  return g != doc.end() && g->is_number_integer() && g->get<long long>() == generations - 1;
+  std::int64_t generation = 0;
+  return g != doc.end() && base::IntegerIn(*g, generations - 1, generations - 1, &generation);
 }
 
 }  // namespace kgp::exp

@@ -46,10 +46,10 @@ bool ReadWorld(const Json& j, const std::string& path, const std::string& folder
 
 bool ReadSensorArray(const Json& j, std::int32_t* out, int lo, int hi) {
   if (!j.is_array() || j.size() != 8) return false;
-  for (int i = 0; i < 8; ++i) {
-    if (!j[i].is_number_integer() || j[i].get<int>() < lo || j[i].get<int>() > hi) return false;
-    out[i] = j[i].get<std::int32_t>();
-  }
+  std::int64_t values[8];
+  for (int i = 0; i < 8; ++i)
+    if (!base::IntegerIn(j[i], lo, hi, &values[i])) return false;
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<std::int32_t>(values[i]);
   return true;
 }
 

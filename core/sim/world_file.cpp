@@ -303,8 +303,8 @@ bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
     // Classic frame: origin top-left, y down, angles clockwise on screen; ours is y up.
     o.pos = {v[1], kClassicSize - v[2]};
     o.angle = -v[3];
-    int type = static_cast<int>(v[0]);
-    if (v[0] != type || type < 0 || type > 2) {
+    int type = v[0] >= 0 && v[0] <= 2 ? static_cast<int>(v[0]) : -1;  // no out-of-range conversion
+    if (type < 0 || v[0] != type) {
       ds->push_back(At(tokens[r], "unknown object type " + std::string(tokens[r].text) + " (0 brick, 1 lamp, 2 cork)"));
       return false;
     }

@@ -195,4 +195,6 @@ TEST_CASE("batch.json lists every run for --status", "[batch]") {
   CHECK(BestIsFinal(R"({"kgp": "controller/1", "generation": 99})", 100));
   CHECK(!BestIsFinal(R"({"kgp": "controller/1", "generation": 9})", 100));
   CHECK(!BestIsFinal("{\"generation\": 99", 100));
+  CHECK(!BestIsFinal(R"({"kgp": "controller/1", "generation": 18446744073709551615})", 0));  // not -1
+  CHECK(!BestIsFinal(R"({"kgp": "controller/1", "generation": 99.0})", 100));
 }

@@ -125,6 +125,11 @@ TEST_CASE("bad experiment files give located errors", "[exp]") {
         "exp/e.json: /task/cases/0/s: expected 8 integers in 0..1023");
   CHECK(FirstError(R"({"kgp": "experiment/1", "world": {"kgp": "world/1"}, "task": {"fitness": "t.fit"}})") ==
         "exp/e.json: /world: the world has no robot for evolution to drive");
+  // 2^32 + 5 would read as 5 through get<int>().
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "cases": [{"s": [4294967301, 0, 0, 0, 0, 0, 0, 0]}]}})") ==
+        "exp/e.json: /task/cases/0/s: expected 8 integers in 0..1023");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "params": {"alpha": 1e400}}})") ==
+        "exp/e.json:1:93: number overflow parsing '1e400'");
   // An error inside a referenced world file names that file.
   ExperimentDef def;
   base::Diagnostics ds;

@@ -176,6 +176,10 @@ TEST_CASE("bad classic worlds give located errors", "[sim][files]") {
   CHECK(ds.back().message == "incomplete record: expected type,x,y,angle,more");
   CHECK_FALSE(ParseClassicWorld(good + "7,1,2,3,4\n", &def, &ds));
   CHECK(ds.back().message == "unknown object type 7 (0 brick, 1 lamp, 2 cork)");
+  for (const char* type : {"1e300", "-1", "1.5", "-1e300"}) {
+    CHECK_FALSE(ParseClassicWorld(good + type + ",1,2,3,4\n", &def, &ds));  // no out-of-range conversion
+    CHECK(ds.back().message == "unknown object type " + std::string(type) + " (0 brick, 1 lamp, 2 cork)");
+  }
   CHECK(ds.back().line == 412);
   CHECK(ds.back().column == 1);
 }
