@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/base/json.h"
@@ -132,6 +133,42 @@ TEST_CASE("a resume from any malformed snapshot fails with a located error and c
   const std::string before = RunFingerprint(*subject);
   for (const Mutation& m : mutations) CheckRejected(*subject, before, m.doc, m.what);
   FinishBoth(*subject, *twin);
+}
+
+// The methods' own saved state (core/gp) has optional parts: linear GP's registers, MA's
+// rates, ARL's pending children and functions' "used" flags. Leaving one out, or a function no
+// program calls, is a valid snapshot; every other broken value must be refused.
+bool MayResume(const std::string& what) {
+  auto endsWith = [&](const std::string& tail) {
+    return what.size() >= tail.size() && what.compare(what.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  for (const char* key : {"/registers", "/rates", "/children", "/used"})
+    if (endsWith(std::string(key) + ": removed")) return true;
+  return endsWith("/children: cut short") || endsWith("/functions: cut short");
+}
+
+TEST_CASE("a resume from a malformed method state fails cleanly for the methods with state of their own",
+          "[exp][snapshot]") {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> configs = {
+      {"linear", {"method.memory=true"}}, {"ma", {"method.adaptive_rates=true"}}, {"arl", {}}};
+  for (const auto& [method, settings] : configs) {
+    INFO(method);
+    std::unique_ptr<exp::Run> source = SmallRun(method, settings);
+    const base::Json snapshot = SnapshotAfter(*source, 3);
+    std::vector<Mutation> mutations;
+    AddMutations(snapshot, snapshot["evolution"]["method"], "/evolution/method", &mutations);
+    std::unique_ptr<exp::Run> subject = SmallRun(method, settings);
+    std::string before = RunFingerprint(*subject);
+    for (const Mutation& m : mutations) {
+      base::Diagnostics ds;
+      if (!MayResume(m.what)) {
+        CheckRejected(*subject, before, m.doc, m.what);
+      } else if (subject->Resume(m.doc, &ds)) {
+        subject = SmallRun(method, settings);
+        before = RunFingerprint(*subject);
+      }
+    }
+  }
 }
 
 TEST_CASE("a truncated snapshot text is rejected and changes nothing", "[exp][snapshot]") {
