@@ -427,8 +427,8 @@ bool Evolution::StageState(const Json& state, const std::string& path, int gener
                           "records", "world", "method", "controllers"})
     r.Require(key);
   if (r.Int("generation", &out->generation, 0) && r.Has("generation") && out->generation != generation)
-    r.Error("generation", "expected " + std::to_string(generation) + " (the generation of the enclosing document), found " +
-                              std::to_string(out->generation));
+    r.Error("generation", "expected " + std::to_string(generation) +
+                              " (the generation of the enclosing document), found " + std::to_string(out->generation));
   r.Generator("selection_rng", &out->selection);
   r.Generator("rescue_rng", &out->rescue);
   r.Numbers("rescue_anchor", 2, out->rescueAnchor);

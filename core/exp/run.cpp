@@ -113,7 +113,8 @@ void ReadHistory(base::ObjectReader* r, int generation, std::vector<exp::Stats>*
     return;
   }
   if (history->size() != static_cast<std::size_t>(generation)) {
-    r->Error("history", "holds " + std::to_string(history->size()) + " rows for generation " + std::to_string(generation));
+    r->Error("history",
+             "holds " + std::to_string(history->size()) + " rows for generation " + std::to_string(generation));
     return;
   }
   for (std::size_t i = 0; i < history->size(); ++i) {

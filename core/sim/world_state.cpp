@@ -185,7 +185,8 @@ void World::ApplyState(StagedState&& staged) {
   const std::vector<double>& motion = staged.boxMotion;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const ObjectSlot& o = w.objects[objects[i].index];
-    if (o.def.type == ObjectType::kBox) w.physics->SetVelocity(o.body, {motion[i * 3], motion[i * 3 + 1]}, motion[i * 3 + 2]);
+    if (o.def.type == ObjectType::kBox)
+      w.physics->SetVelocity(o.body, {motion[i * 3], motion[i * 3 + 1]}, motion[i * 3 + 2]);
   }
 }
 
