@@ -25,6 +25,9 @@ namespace kgp::base {
 using Json = nlohmann::json;
 
 inline constexpr int kMaxJsonDepth = 64;
+/// The largest integer every reader of our JSON holds exactly (a JavaScript number: 2^53); the
+/// counters saved in snapshots are read back in [0, kMaxExactInteger].
+inline constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
 
 /// Parses `text`; on failure returns false and appends one located error to `errors`.
 bool ParseJson(std::string_view text, Json* out, Diagnostics* errors);

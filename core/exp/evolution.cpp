@@ -301,8 +301,7 @@ using base::Diagnostics;
 using base::Json;
 using base::ObjectReader;
 
-constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;  // step counters (exact in JavaScript too)
-constexpr int kMaxEvaluations = 1 << 30;                    // per record; leaves room to count on
+constexpr int kMaxEvaluations = 1 << 30;  // per record; leaves room to count on
 
 // Controller has no check-only call; trying a state and putting the old one back is exact,
 // since a controller's SaveState/RestoreState round trip is.
@@ -432,8 +431,8 @@ bool Evolution::StageState(const Json& state, const std::string& path, int gener
   r.Generator("selection_rng", &out->selection);
   r.Generator("rescue_rng", &out->rescue);
   r.Numbers("rescue_anchor", 2, out->rescueAnchor);
-  r.Int64("rescue_since", &out->rescueSince, 0, kMaxCount);
-  r.Int64("nonfinite", &out->nonFinite, 0, kMaxCount);
+  r.Int64("rescue_since", &out->rescueSince, 0, base::kMaxExactInteger);
+  r.Int64("nonfinite", &out->nonFinite, 0, base::kMaxExactInteger);
   ReadRecords(&r, out);
   ReadControllers(&r, out);
   if ((out->world = r.Get("world"))) world_->CheckState(*out->world, r.PathOf("world"), errors);

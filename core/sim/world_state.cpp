@@ -27,7 +27,6 @@ using base::ObjectReader;
 // Bounds on restored values: far beyond anything a run reaches, yet small enough that nothing
 // computed from them overflows (grid cells, Box2D, the deterministic sin/cos).
 constexpr double kMaxMagnitude = 1e6;  // positions (mm), angles (rad or deg), speeds, commands
-constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;  // step and collision counters
 static_assert(std::is_same_v<std::int32_t, int>, "sensor readings are read as ints");
 
 Json RobotToJson(const RobotSlot& s) {
@@ -73,7 +72,7 @@ bool ReadRobot(const Json& j, const std::string& path, RobotSlot* s, Diagnostics
   r.Numbers("command", 2, command, -kMaxMagnitude, kMaxMagnitude);
   r.Numbers("wheels", 2, st.wheelSpeed, -kMaxMagnitude, kMaxMagnitude);
   r.Number("distance", &st.distance, 0);
-  r.Int64("collisions", &st.collisions, 0, kMaxCount);
+  r.Int64("collisions", &st.collisions, 0, base::kMaxExactInteger);
   r.Bool("collided", &st.collided);
   r.Ints("ir", kSensorCount, st.sensors.ir, 0, kIrMax);
   r.Ints("light", kSensorCount, st.sensors.light, 0, kIrMax);
@@ -158,9 +157,9 @@ bool World::StageState(const Json& state, const std::string& path, Diagnostics* 
   ObjectReader r(state, path, errors);
   if (!r.Ok()) return false;
   for (const char* key : {"steps", "physics_steps", "physics_robot_steps", "robots", "objects"}) r.Require(key);
-  r.Int64("steps", &out->counters.steps, 0, kMaxCount);
-  r.Int64("physics_steps", &out->counters.physicsSteps, 0, kMaxCount);
-  r.Int64("physics_robot_steps", &out->counters.physicsRobotSteps, 0, kMaxCount);
+  r.Int64("steps", &out->counters.steps, 0, base::kMaxExactInteger);
+  r.Int64("physics_steps", &out->counters.physicsSteps, 0, base::kMaxExactInteger);
+  r.Int64("physics_robot_steps", &out->counters.physicsRobotSteps, 0, base::kMaxExactInteger);
   const Json* robots = nullptr;
   const Json* items = nullptr;
   if (r.Array("robots", robotOrder_.size(), "robot states (one per robot of the world)", &robots) && robots)
