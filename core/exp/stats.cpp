@@ -126,6 +126,8 @@ bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, bas
   {
     base::ObjectReader r(j, path, errors);
     if (!r.Ok()) return false;
+    const base::Json keys = StatsToJson(s);  // every key StatsToJson writes is required
+    for (auto it = keys.begin(); it != keys.end(); ++it) r.Require(it.key());
     r.Int("generation", &s.generation, 0);
     for (const StatsColumn& c : StatsColumns()) ReadColumn(r, c, &s);
     r.String("best_program", &s.bestProgram);

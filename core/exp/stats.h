@@ -70,8 +70,8 @@ std::string StatsCsvHeader();
 std::string StatsCsvRow(const Stats& s);
 /// One row as a JSON object: generation, every column, best_program.
 base::Json StatsToJson(const Stats& s);
-/// Reads StatsToJson back (the object at JSON path `path`); false with located errors, and
-/// *out unchanged, if it is malformed. A missing key keeps Stats' default.
+/// Reads StatsToJson back (the object at JSON path `path`; every key required); false with
+/// located errors, and *out unchanged, if it is malformed.
 bool StatsFromJson(const base::Json& j, const std::string& path, Stats* out, base::Diagnostics* errors);
 
 }  // namespace kgp::exp

@@ -131,11 +131,13 @@ TEST_CASE("a malformed statistics row is refused with the path of the column", "
   CHECK(error("generation", -1).find("/history/3/generation:") == 0);
   CHECK(error("best_program", 3).find("/history/3/best_program:") == 0);
   CHECK(error("typo", 3).find("/history/3/typo:") == 0);
-  // A missing column keeps Stats' default (older files).
+  // Every column is required: a row with one deleted is not taken for a row with a zero there.
   Json j = StatsToJson(EveryColumnSet());
   j.erase("rescues");
   Stats out;
   Diagnostics errors;
-  REQUIRE(StatsFromJson(j, "/row", &out, &errors));
-  CHECK(out.rescues == 0);
+  CHECK_FALSE(StatsFromJson(j, "/row", &out, &errors));
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].path == "/row");
+  CHECK(errors[0].message == "missing required key 'rescues'");
 }
