@@ -1,4 +1,4 @@
-// The on-line steady-state tournament of the paper (DESIGN.md §6): there are no separate
+// The on-line steady-state tournament of the paper (docs/evolution.md): there are no separate
 // fitness cases and no resets; the robot learns while it travels.
 //
 // Per tournament: draw `tournament` distinct individuals; each in turn drives the world's first
@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/base/json.h"
@@ -59,6 +60,9 @@ struct StandardCase {
 fitness::FitnessInputs FitnessInputsFor(const sim::RobotState& r, bool measuredMotors = false);
 /// What a program reads from a robot's sensors.
 gp::ProgramInputs ProgramInputsFor(const sim::SensorReadings& r);
+static_assert(std::extent_v<decltype(gp::ProgramInputs::s)> == sim::kSensorCount &&
+                  std::extent_v<decltype(gp::ProgramInputs::l)> == sim::kSensorCount,
+              "a program reads every IR and every light sensor of the robot: one input each");
 
 /// Turns a program's raw outputs into a motor command (units).
 sim::MotorCommand ScaleOutputs(const gp::ProgramOutputs& out, int divisor, double maxCommand);

@@ -1,6 +1,6 @@
 // Per-generation statistics: one Stats row type that every method fills the same way, the one
 // table of its columns (names, number kinds, accessors, texts, accepted ranges), and the row's
-// CSV and JSON forms written and read through that table (DESIGN.md §6).
+// CSV and JSON forms written and read through that table (docs/evolution.md).
 //
 // Adding a column is one member in Stats and one row in stats.cpp's table: stats.csv, stats.json,
 // snapshots, the viewer's plots and its column help follow. `generation` (the row's key, the

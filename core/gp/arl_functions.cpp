@@ -169,7 +169,7 @@ bool ReadSavedFunction(const base::Json& item, const std::string& path, const Ar
   {
     base::ObjectReader r(item, path, errors);
     if (!r.Ok()) return false;
-    for (const char* key : {"id", "arity", "body", "utility"}) r.Require(key);
+    for (const char* key : {"id", "arity", "body", "utility", "used"}) r.Require(key);
     r.Int("id", &info.id, 0, std::numeric_limits<int>::max() - 1);
     r.Int("arity", &info.arity, 1, params.maxArity);
     r.Int("utility", &info.utility, 1, params.utility);

@@ -352,7 +352,7 @@ void ArlMethod::ReadChildren(base::ObjectReader* r, std::size_t n) {
   bredChild_.assign(n, false);
   parentFitness_.assign(n, 0);
   const base::Json* children = r->Get("children");
-  if (!children) return;
+  if (!children) return (void)r->Require("children");
   if (!children->is_array())
     return r->Error("children", "expected an array, found " + std::string(base::JsonTypeName(*children)));
   for (std::size_t c = 0; c < children->size(); ++c) {

@@ -79,6 +79,7 @@ SavedKeys LinearMethod::ReadSavedKeys() {
 void LinearMethod::ReadRegisters(base::ObjectReader* reader, std::size_t count) {
   states_.assign(count, LinearState{});
   const base::Json* registers = reader->Get("registers");
+  if (!registers && params_.memory) return reader->Error("", "missing 'registers': a population with memory saves them");
   if (!registers) return;
   if (!params_.memory) return reader->Error("registers", "registers are saved only with the memory option");
   if (!registers->is_array() || registers->size() != count)

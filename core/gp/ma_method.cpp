@@ -419,6 +419,8 @@ SavedKeys MaMethod::ReadSavedKeys() {
 
 void MaMethod::ReadRates(base::ObjectReader* reader) {
   const base::Json* rates = reader->Get("rates");
+  if (!rates && params_.adaptiveRates)
+    return reader->Error("", "missing 'rates': a population with adaptive_rates saves them");
   if (!rates) return;
   if (!params_.adaptiveRates) return reader->Error("rates", "rates are saved only with the adaptive_rates option");
   base::ObjectReader r(*rates, reader->PathOf("rates"), reader->Errors());

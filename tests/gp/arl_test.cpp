@@ -558,6 +558,10 @@ TEST_CASE("corrupt ARL states are rejected with located errors and change nothin
         "/children/0/slot: value 10 is out of range [0, 9]");
   CHECK(edited([](base::Json* j) { (*j)["method"] = "tree"; }) ==
         "/method: the population is for method 'tree', not 'arl'");
+  // Every key Save writes is required: a deleted one is not read as a default.
+  CHECK(edited([](base::Json* j) { j->erase("children"); }) == "/: missing required key 'children'");
+  CHECK(edited([](base::Json* j) { (*j)["functions"][0].erase("used"); }) ==
+        "/functions/0: missing required key 'used'");
   CHECK(m.Save() == saved);
 }
 

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/gp/entropy.h"
@@ -21,4 +22,8 @@ TEST_CASE("entropy of hand-built populations", "[gp][entropy]") {
   // The maximum value falls in the last bin, not past it.
   CHECK(Entropy({0, 1}, 2) == Approx(std::log(2.0)));
   CHECK(Entropy({0, 1}, 1) == 0);
+  // A spread wider than the largest double: three values in three bins, as for any spread.
+  const double max = std::numeric_limits<double>::max();
+  CHECK(Entropy({-max, 0, max}) == Approx(std::log(3.0)));
+  CHECK(Entropy({-max, -max, max, max}) == Approx(std::log(2.0)));
 }

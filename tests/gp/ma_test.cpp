@@ -483,6 +483,10 @@ TEST_CASE("adaptive rates follow the generations and are saved with the populati
   saved["rates"]["expansion"] = 2;
   CHECK_FALSE(other.Load(saved, &ds));
   CHECK(testing::First(ds) == "/rates/expansion: value 2.0 is out of range [0.0, 1.0]");
+  saved.erase("rates");  // saved whenever the rates adapt: without them the population is damaged
+  ds.clear();
+  CHECK_FALSE(other.Load(saved, &ds));
+  CHECK(testing::First(ds) == "/: missing 'rates': a population with adaptive_rates saves them");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -413,7 +413,11 @@ TEST_CASE("corrupt linear populations are rejected with located errors", "[gp]")
         "/registers: element 0: expected [m1, m2, a, b, c, d, e, f] as 32-bit integers");
   CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": []})J") ==
         "/registers: expected one register array per individual (1)");
-  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"]})J") == "(loaded)");
+  // With memory, Save always writes the registers: a population without them is damaged.
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"]})J") ==
+        "/: missing 'registers': a population with memory saves them");
+  CHECK(LoadError(&mem, R"J({"method": "linear", "population": ["m1 = s0 + 1"], "registers": [[0,0,0,0,0,0,0,0]]})J") ==
+        "(loaded)");
   std::string many;
   for (int i = 0; i < 33; ++i) many += "a = s0 + 1\\n";
   CHECK(LoadError(&m, R"J({"method": "linear", "population": [")J" + many + R"J("]})J") ==

@@ -11,7 +11,7 @@ using namespace kgp::sim::testing;
 
 namespace {
 
-// The real robot's curve (DESIGN.md §5): gap in mm from the body to a flat wall head-on.
+// The real robot's curve (docs/simulator.md): gap in mm from the body to a flat wall head-on.
 struct CurveSample {
   double gap;
   int value;
