@@ -18,7 +18,7 @@
 namespace kgp::exp {
 namespace {
 
-// [SECTION] probes -------------------------------------------------------------------------------
+// [SECTION] probes --------------------------------------------------------------------------------
 
 struct Reading {
   int sensor;
@@ -90,7 +90,7 @@ class SensitivityMeter {
   double response_ = 0;
 };
 
-// [SECTION] measuring ----------------------------------------------------------------------------
+// [SECTION] measuring -----------------------------------------------------------------------------
 
 // Watches robot 0 step by step: motion, turning, sensors, clearance, and the probes.
 class BehaviourObserver final : public sim::StepObserver {
@@ -205,7 +205,7 @@ BehaviourReport MeasureBehaviour(sim::World& world, std::vector<std::unique_ptr<
   return report;
 }
 
-// [SECTION] rules --------------------------------------------------------------------------------
+// [SECTION] rules ---------------------------------------------------------------------------------
 
 namespace {
 
@@ -281,7 +281,7 @@ Behaviour ClassifyBehaviour(TaskKind task, const BehaviourMetrics& m, const Beha
   return {0, "no behaviour types for this task"};
 }
 
-// [SECTION] champions ----------------------------------------------------------------------------
+// [SECTION] champions -----------------------------------------------------------------------------
 
 bool ClassifyChampion(const ExperimentDef& def, const std::string& programText, std::int64_t steps,
                       std::uint64_t seed, ChampionBehaviour* out, base::Diagnostics* errors) {
@@ -314,7 +314,7 @@ bool ClassifyChampion(const ExperimentDef& def, const std::string& programText, 
   return true;
 }
 
-// [SECTION] output -------------------------------------------------------------------------------
+// [SECTION] output --------------------------------------------------------------------------------
 
 namespace {
 

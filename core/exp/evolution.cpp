@@ -287,7 +287,7 @@ Stats Evolution::RunGeneration() {
   return stats;
 }
 
-// --- Snapshots --------------------------------------------------------------------------------
+// [SECTION] Snapshots -----------------------------------------------------------------------------
 //
 // RestoreState is all or nothing in three stages. StageState reads and checks everything
 // without a lasting change: this object's fields, the world (World::CheckState), the length of

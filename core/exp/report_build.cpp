@@ -21,9 +21,7 @@ using detail::kInf;
 using detail::kNaN;
 using gp::MethodRank;
 
-// ----------------------------------------------------------------------------------------------
-// [SECTION] names: metrics, scores, ratings
-// ----------------------------------------------------------------------------------------------
+// [SECTION] names: metrics, scores, ratings -------------------------------------------------------
 
 namespace {
 
@@ -84,9 +82,7 @@ Rating RateRatio(double ratio) {
   return Rating::kAverage;
 }
 
-// ----------------------------------------------------------------------------------------------
-// [SECTION] statistics: quantiles, first occurrence, stability scores
-// ----------------------------------------------------------------------------------------------
+// [SECTION] statistics: quantiles, first occurrence, stability scores -----------------------------
 
 double Quantile(std::vector<double> values, double p) {
   if (values.empty()) return kNaN;
@@ -226,9 +222,7 @@ GroupSummary Summarise(const std::vector<const ReportRun*>& runs) {
 double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
 
 }  // namespace
-// ----------------------------------------------------------------------------------------------
-// [SECTION] building the report
-// ----------------------------------------------------------------------------------------------
+// [SECTION] building the report -------------------------------------------------------------------
 
 namespace {
 

@@ -122,8 +122,8 @@ bool ParseRow(std::string_view line, int lineNo, const Columns& c, int expected,
   return false;
 }
 
-// --- JSON: every access checks the type first, so malformed files give located errors, never
-// exceptions.
+// [SECTION] JSON ----------------------------------------------------------------------------------
+// Every access checks the type first, so malformed files give located errors, never exceptions.
 
 using Keys = std::initializer_list<const char*>;
 

@@ -107,7 +107,7 @@ base::Json ReportSummaryJson(const Report& report, std::string_view version) {
   return j;
 }
 
-// --- Reading summary.json back ----------------------------------------------------------------
+// [SECTION] Reading summary.json back -------------------------------------------------------------
 
 namespace {
 

@@ -114,7 +114,7 @@ bool Compiler::Run(std::vector<double>* defaults) {
   return Relocate();
 }
 
-// ---- Analysis -----------------------------------------------------------------------------
+// [SECTION] Analysis ------------------------------------------------------------------------------
 
 // Children come before their parents in nodes_, so one forward pass folds bottom-up.
 void Compiler::FoldAll() {
@@ -239,7 +239,7 @@ void Compiler::Walk(int root, Visit visit) const {
   }
 }
 
-// ---- Emission -----------------------------------------------------------------------------
+// [SECTION] Emission ------------------------------------------------------------------------------
 
 // A live let whose value is a leaf just names that leaf's register; others get a local.
 void Compiler::EmitLets() {

@@ -107,7 +107,7 @@ bool CompileChecked(std::string_view source, const std::map<std::string, double>
 
 }  // namespace
 
-// ---- Program ------------------------------------------------------------------------------
+// [SECTION] Program -------------------------------------------------------------------------------
 
 Program::Program() : chunk_(ProgramBuilder::EmptyChunk()) {}
 
@@ -150,7 +150,7 @@ std::string Program::Disassemble() const { return DisassembleChunk(*chunk_, para
 
 std::size_t Program::InstructionCount() const { return chunk_->code.size(); }
 
-// ---- Compilation and evaluation -----------------------------------------------------------
+// [SECTION] Compilation and evaluation ------------------------------------------------------------
 
 bool CompileSource(std::string_view source, const std::map<std::string, double>& overrides,
                    const CompileOptions& options, Program* out, base::Diagnostics* diags) {

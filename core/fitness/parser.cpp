@@ -194,7 +194,7 @@ constexpr Parser::Rule Parser::kRules[] = {
 
 constexpr bool Parser::RulesInOrder() { return base::IsEnumTable(kRules, &Rule::kind); }
 
-// ---- Statements ---------------------------------------------------------------------------
+// [SECTION] Statements ----------------------------------------------------------------------------
 
 // script := (let | param)* expression ";"? END
 void Parser::Run() {
@@ -287,7 +287,7 @@ void Parser::Synchronize() {
   }
 }
 
-// ---- Expressions --------------------------------------------------------------------------
+// [SECTION] Expressions ---------------------------------------------------------------------------
 
 int Parser::ParsePrecedence(Precedence min) {
   if (fatal_) return kNoNode;
@@ -521,7 +521,7 @@ int Parser::Assign(int left) {
   return AddBinary(op, NodeKind::kBinary, OpCode::kEqual, left, ParsePrecedence(Precedence::kTerm));
 }
 
-// ---- Nodes --------------------------------------------------------------------------------
+// [SECTION] Nodes ---------------------------------------------------------------------------------
 
 int Parser::AddNode(Node node) {
   if (fatal_) return kNoNode;
@@ -569,7 +569,7 @@ int Parser::AddLeaf(const Token& at, NodeKind kind, int slot, OpCode op) {
   return AddNode(n);
 }
 
-// ---- Tokens and diagnostics ---------------------------------------------------------------
+// [SECTION] Tokens and diagnostics ----------------------------------------------------------------
 
 bool Parser::Expect(TokenKind k, const std::string& what) {
   if (Match(k)) return true;

@@ -11,7 +11,7 @@
 namespace kgp::gp {
 namespace {
 
-// --- Branches ---------------------------------------------------------------------------------
+// [SECTION] Branches ------------------------------------------------------------------------------
 // Every individual has the same number of ADFs, so a branch number k means ADFk for
 // k < adfs.size(), then m1, then m2.
 
@@ -25,7 +25,7 @@ Tree& Branch(AdfProgram* program, int branch) {
   return const_cast<Tree&>(Branch(static_cast<const AdfProgram&>(*program), branch));
 }
 
-// --- Parameters -------------------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 void ReadAdfKeys(base::ObjectReader* r, AdfParams* p) {
   ReadTreeParamKeys(r, &p->tree);
@@ -41,7 +41,7 @@ void ReadAdfKeys(base::ObjectReader* r, AdfParams* p) {
                                    std::to_string(p->adfMaxDepth));
 }
 
-// --- Program text checks ----------------------------------------------------------------------
+// [SECTION] Program text checks -------------------------------------------------------------------
 // ParseDefinedProgram accepts any definitions that call only earlier ones; the method then
 // requires its own shape. The checks scan the already parsed text again to point at the
 // offending token.

@@ -15,7 +15,7 @@
 
 namespace kgp::gp {
 
-// [SECTION] Parameters ---------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 namespace {
 
@@ -38,7 +38,7 @@ base::Json ParamsJson(const ArlParams& params) {
   return ParamTableJson(kArlParamTable, params, ParamsJson(params.tree));
 }
 
-// [SECTION] Construction, evaluation, breeding ------------------------------------------------
+// [SECTION] Construction, evaluation, breeding ----------------------------------------------------
 
 ArlMethod::ArlMethod(const ArlParams& params) : PopulationMethod("arl", params) {
   const TreeParams& t = params.tree;
@@ -98,7 +98,7 @@ void ArlMethod::Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const {
   VaryTreePrograms(rng, a, b, params_.tree, alphabet_);
 }
 
-// [SECTION] Generations: utility, removal, epochs --------------------------------------------
+// [SECTION] Generations: utility, removal, epochs -------------------------------------------------
 
 void ArlMethod::EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy,
                               std::vector<int>* replaced) {
@@ -227,7 +227,7 @@ void ArlMethod::ReplaceWorst(base::Rng& rng, const std::vector<double>& standard
   }
 }
 
-// [SECTION] Measures and text -----------------------------------------------------------------
+// [SECTION] Measures and text ---------------------------------------------------------------------
 
 Complexity ArlMethod::Measure(int index) const {
   const TreeProgram& p = Individual(index);
@@ -283,7 +283,7 @@ bool ArlMethod::SetProgramText(int index, const std::string& text, base::Diagnos
   return true;
 }
 
-// [SECTION] Saving and loading ----------------------------------------------------------------
+// [SECTION] Saving and loading --------------------------------------------------------------------
 
 bool ArlMethod::Parse(const std::string& text, TreeProgram* out, base::Diagnostics* errors) const {
   return ParseTreeProgram(text, params_.tree.Limits(), out, errors, symbols_);

@@ -11,7 +11,7 @@
 namespace kgp::gp {
 namespace {
 
-// --- Parameters ---
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 void ReadMaParamKeys(base::ObjectReader* r, MaParams* p) {
   ReadTreeParamKeys(r, &p->tree);
@@ -21,7 +21,7 @@ void ReadMaParamKeys(base::ObjectReader* r, MaParams* p) {
                                           " exceeds compression_max_depth " + std::to_string(p->compressionMaxDepth));
 }
 
-// --- Canonical form ---
+// [SECTION] Canonical form ------------------------------------------------------------------------
 
 // Builds the canonical module list of `from` (see CanonicalizeModules): Place numbers a module
 // after the modules its body calls, so every body calls only earlier modules.
@@ -97,7 +97,7 @@ std::string ValidateModules(const MaProgram& program, const MaParams& params) {
   return "";
 }
 
-// --- Operators ---
+// [SECTION] Operators -----------------------------------------------------------------------------
 
 bool Chance(base::Rng& rng, double p) { return p > 0 && base::Bernoulli(rng, p); }
 
@@ -188,7 +188,7 @@ bool Fits(const MaProgram& child, int tree, const MaParams& params) {
          child.ModuleCount() <= params.maxModules;
 }
 
-// --- Text ---
+// [SECTION] Text ----------------------------------------------------------------------------------
 
 // The module limits, checked on the definitions as written.
 bool CheckDefinitions(const std::vector<FunctionDefinition>& functions, const MaParams& params,
@@ -209,7 +209,7 @@ bool CheckDefinitions(const std::vector<FunctionDefinition>& functions, const Ma
 
 }  // namespace
 
-// --- Parameters -------------------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 bool ReadParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors) {
   return ReadParamsOver(json, path, ReadMaParamKeys, out, errors);
@@ -219,7 +219,7 @@ base::Json ParamsJson(const MaParams& params) {
   return ParamTableJson(kMaParamTable, params, ParamsJson(params.tree));
 }
 
-// --- Individuals ------------------------------------------------------------------------------
+// [SECTION] Individuals ---------------------------------------------------------------------------
 
 void CanonicalizeModules(MaProgram* program) { *program = ModuleRenumbering(*program).Result(); }
 
@@ -238,7 +238,7 @@ Complexity MeasureMaProgram(const MaProgram& program) {
   return MeasureWithCalls({&program.trees.results[0], &program.trees.results[1]}, program.modules);
 }
 
-// --- Operators --------------------------------------------------------------------------------
+// [SECTION] Operators -----------------------------------------------------------------------------
 
 bool CompressAt(MaProgram* program, int tree, int index, int depth, const MaParams& params) {
   const Tree& host = program->trees.results[static_cast<std::size_t>(tree)];
@@ -312,7 +312,7 @@ MaRates NeedBasedRates(const MaParams& params, double entropy, double meanSize, 
   return rates;
 }
 
-// --- Text -------------------------------------------------------------------------------------
+// [SECTION] Text ----------------------------------------------------------------------------------
 
 std::string FormatMaProgram(const MaProgram& program) {
   DefinedProgram defined;
@@ -339,7 +339,7 @@ bool ParseMaProgram(std::string_view text, const MaParams& params, MaProgram* ou
   return true;
 }
 
-// --- The method -------------------------------------------------------------------------------
+// [SECTION] The method ----------------------------------------------------------------------------
 
 MaMethod::MaMethod(const MaParams& params) : PopulationMethod("ma", params), rates_(BaseRates(params)) {
   const TreeParams& t = params.tree;

@@ -35,7 +35,7 @@
 
 namespace kgp::gp {
 
-// --- Parameters -------------------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 /// Most modules an individual may own (the ceiling of max_modules).
 inline constexpr int kMaxModulesLimit = 256;
@@ -80,7 +80,7 @@ inline constexpr ParamField<MaParams> kMaParamTable[] = {
 bool ReadParams(const base::Json& json, const std::string& path, MaParams* out, base::Diagnostics* errors);
 base::Json ParamsJson(const MaParams& params);
 
-// --- Individuals ------------------------------------------------------------------------------
+// [SECTION] Individuals ---------------------------------------------------------------------------
 
 /// One individual: the result trees and the modules they call. A call node's value indexes
 /// `modules`; module i's body reads ARG0..ARG<arities[i]−1> and calls only modules below i.
@@ -112,7 +112,7 @@ std::string ValidateMaProgram(const MaProgram& program, const MaParams& params);
 /// Size (result-tree nodes, a call counting as one), SC and EC (gp/tree_calls.h).
 Complexity MeasureMaProgram(const MaProgram& program);
 
-// --- Operators ----------------------------------------------------------------------------------
+// [SECTION] Operators -----------------------------------------------------------------------------
 // Each random operator that can break a limit draws its choices again, up to kOperatorAttempts
 // times; when no draw fits, the individual is left unchanged (as tree crossover does).
 
@@ -156,7 +156,7 @@ MaRates BaseRates(const MaParams& params);
 ///   expansion   = max(expansion_probability, compression_probability × need).
 MaRates NeedBasedRates(const MaParams& params, double entropy, double meanSize, double meanEc);
 
-// --- Text ---------------------------------------------------------------------------------------
+// [SECTION] Text ----------------------------------------------------------------------------------
 
 /// "(defun MOD0 (ARG0 ...) body)" per module, then "(m1 ...)" and "(m2 ...)" (gp/tree_text.h).
 std::string FormatMaProgram(const MaProgram& program);
@@ -167,7 +167,7 @@ std::string FormatMaProgram(const MaProgram& program);
 /// unchanged.
 bool ParseMaProgram(std::string_view text, const MaParams& params, MaProgram* out, base::Diagnostics* errors);
 
-// --- The method ---------------------------------------------------------------------------------
+// [SECTION] The method ----------------------------------------------------------------------------
 
 class MaMethod final : public PopulationMethod<MaMethod, MaProgram, MaParams> {
  public:

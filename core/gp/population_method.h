@@ -105,7 +105,7 @@ base::Json DefaultParamsJson() {
   return ParamsJson(Params{});
 }
 
-// --- Implementation ---------------------------------------------------------------------------
+// [SECTION] Implementation ------------------------------------------------------------------------
 
 template <typename Self, typename Genome, typename Parameters>
 void PopulationMethod<Self, Genome, Parameters>::Initialize(base::Rng& rng, int size) {

@@ -18,9 +18,7 @@ inline constexpr int kInputsPerKind = 8;
 /// Tree constants are 0..kMaxTreeConstant (paper Table 3.1).
 inline constexpr std::int32_t kMaxTreeConstant = 8192;
 
-// ---------------------------------------------------------------------------------------------
-// Integer semantics
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Integer semantics ---------------------------------------------------------------------
 
 /// a + b modulo 2^32.
 inline std::int32_t WrapAdd(std::int32_t a, std::int32_t b) {
@@ -74,9 +72,7 @@ inline std::int32_t ApplyBinary(BinaryOp op, std::int32_t a, std::int32_t b) {
   return results[static_cast<unsigned>(op) & 7u];
 }
 
-// ---------------------------------------------------------------------------------------------
-// Tree opcodes
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Tree opcodes --------------------------------------------------------------------------
 
 /// The node kinds of a tree. ORDER OP: this enum, kOpInfo in primitives.cpp and the switch in
 /// EvaluateNodes (tree.cpp) list the opcodes in the same order.

@@ -78,7 +78,7 @@ struct TreeSymbols {
 /// Function bodies a call node indexes (by value). The table must be free of recursion.
 using FunctionTable = std::vector<Tree>;
 
-// --- Construction helpers ---------------------------------------------------------------------
+// [SECTION] Construction helpers ------------------------------------------------------------------
 
 /// A terminal node (kConst, kSensor, kLight or kArg) with `value`.
 Node Terminal(Op op, std::int32_t value);
@@ -87,7 +87,7 @@ void AppendFunction(Tree* tree, Op op, int arity, std::int32_t value = 0);
 /// Index of the first node of the subtree rooted at `index`.
 inline int SubtreeStart(const Tree& tree, int index) { return index - tree[index].length; }
 
-// --- Measures ---------------------------------------------------------------------------------
+// [SECTION] Measures ------------------------------------------------------------------------------
 
 /// Depth of the tree (0 for a lone terminal); 0 for an empty tree.
 int TreeDepth(const Tree& tree);
@@ -98,7 +98,7 @@ int NodeLevel(const Tree& tree, int index);
 /// Nodes of both result trees (calls count as one).
 int ProgramSize(const TreeProgram& program);
 
-// --- Evaluation -------------------------------------------------------------------------------
+// [SECTION] Evaluation ----------------------------------------------------------------------------
 
 /// Evaluates `tree` on `in`. `functions` (may be null when the tree makes no calls) holds the
 /// call targets; `args` the values of ARG0.. when evaluating a function body. Never allocates.
@@ -108,13 +108,13 @@ std::int32_t EvaluateTree(const Tree& tree, const ProgramInputs& in, const Funct
 ProgramOutputs EvaluateProgram(const TreeProgram& program, const ProgramInputs& in,
                                const FunctionTable* functions = nullptr);
 
-// --- Editing ----------------------------------------------------------------------------------
+// [SECTION] Editing -------------------------------------------------------------------------------
 
 /// `host` with the subtree rooted at `index` replaced by `donor`'s subtree rooted at
 /// `donorIndex`; lengths of the ancestors are adjusted.
 Tree ReplaceSubtree(const Tree& host, int index, const Tree& donor, int donorIndex);
 
-// --- Validation -------------------------------------------------------------------------------
+// [SECTION] Validation ----------------------------------------------------------------------------
 
 /// Checks every invariant: non-empty, size and depth within `limits`, each node's opcode,
 /// arity and value in range (calls and arguments against `symbols`), lengths consistent with

@@ -40,7 +40,7 @@ World::World(const WorldDef& def, std::uint64_t seed) : def_(def), seed_(seed), 
 
 World::~World() = default;
 
-// --- Robots -----------------------------------------------------------------------------------
+// [SECTION] Robots --------------------------------------------------------------------------------
 
 RobotId World::RobotAt(std::size_t i) const {
   KGP_ASSERT(i < robotOrder_.size());
@@ -117,7 +117,7 @@ bool World::SetMotors(RobotId id, MotorCommand command) {
   return true;
 }
 
-// --- Objects ----------------------------------------------------------------------------------
+// [SECTION] Objects -------------------------------------------------------------------------------
 
 ObjectId World::AddObject(const ObjectDef& def) {
   Impl& w = *impl_;
@@ -174,7 +174,7 @@ std::vector<ObjectId> World::Objects() const {
   return ids;
 }
 
-// --- Stepping ---------------------------------------------------------------------------------
+// [SECTION] Stepping ------------------------------------------------------------------------------
 
 void World::ApplyMotorNoise() {
   const KheperaDef& k = def_.khepera;
@@ -363,7 +363,7 @@ void World::RefreshAfterEdit() {
   for (RobotId id : robotOrder_) Observe(id.index, false);
 }
 
-// --- The world as a whole ---------------------------------------------------------------------
+// [SECTION] The world as a whole ------------------------------------------------------------------
 
 WorldDef World::ToDef() const {
   WorldDef out = def_;

@@ -202,7 +202,7 @@ Json WorldToJson(const WorldDef& w) {
 
 std::string SerializeWorld(const WorldDef& def) { return base::DumpJson(WorldToJson(def)); }
 
-// --- Classic Khepera Simulator 2.0 worlds -----------------------------------------------------
+// [SECTION] Classic Khepera Simulator 2.0 worlds --------------------------------------------------
 
 namespace {
 

@@ -124,7 +124,7 @@ std::int32_t ClampReading(double v, double hi) {
 
 }  // namespace
 
-// --- StaticGrid -------------------------------------------------------------------------------
+// [SECTION] StaticGrid ----------------------------------------------------------------------------
 
 int StaticGrid::CellX(double x) const {
   int c = static_cast<int>(std::floor((x - origin_.x) / kCellMm));
@@ -181,7 +181,7 @@ void StaticGrid::Query(Vec2 lo, Vec2 hi, std::vector<int>* out) const {
   }
 }
 
-// --- Shapes and queries ---------------------------------------------------------------------
+// [SECTION] Shapes and queries --------------------------------------------------------------------
 
 Solid MakeSolid(const ObjectDef& def) {
   Solid s;

@@ -85,7 +85,7 @@ void DrawComparePlots(App& app, App::Impl& m) {
   OverlayPlot(m, "Collisions", "collisions");
 }
 
-// --- Watch the best -------------------------------------------------------------------------
+// [SECTION] Watch the best ------------------------------------------------------------------------
 
 void StartWatch(App& app, App::Impl& m) {
   const exp::Run& run = app.Main().Run();

@@ -120,7 +120,7 @@ void DrawControls(App& app, App::Impl& m) {
   ImGui::End();
 }
 
-// --- Experiment panel ----------------------------------------------------------------------
+// [SECTION] Experiment panel ----------------------------------------------------------------------
 
 const char* ExperimentKeyTooltip(const std::string& key) {
   static const std::map<std::string, const char*> kTips = {
@@ -273,7 +273,7 @@ void DrawExperimentPanel(App& app, App::Impl& m) {
   ImGui::End();
 }
 
-// --- Fitness editor -------------------------------------------------------------------------
+// [SECTION] Fitness editor ------------------------------------------------------------------------
 
 void DrawFitnessEditor(App& app, App::Impl& m) {
   if (!BeginPanel(m, "Fitness function")) return ImGui::End();
@@ -307,7 +307,7 @@ void DrawFitnessEditor(App& app, App::Impl& m) {
   ImGui::End();
 }
 
-// --- World and inspector --------------------------------------------------------------------
+// [SECTION] World and inspector -------------------------------------------------------------------
 
 void DrawWorldWindow(App& app, App::Impl& m) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
@@ -370,7 +370,7 @@ void DrawInspector(App& app, App::Impl& m) {
   ImGui::End();
 }
 
-// --- Plots ----------------------------------------------------------------------------------
+// [SECTION] Plots ---------------------------------------------------------------------------------
 
 namespace {
 
@@ -426,7 +426,7 @@ void DrawStatsPlots(const StatsSeries& series) {
     for (const exp::StatsColumn& c : columns) ImGui::BulletText("%s: %s", c.label, c.tooltip);
 }
 
-// --- Results --------------------------------------------------------------------------------
+// [SECTION] Results -------------------------------------------------------------------------------
 
 void DrawResultsWindow(App::Impl& m) {
   if (m.resultsFocus) ImGui::SetNextWindowFocus();
@@ -436,7 +436,7 @@ void DrawResultsWindow(App::Impl& m) {
   ImGui::End();
 }
 
-// --- Program --------------------------------------------------------------------------------
+// [SECTION] Program -------------------------------------------------------------------------------
 
 void DrawProgram(App& app, App::Impl& m) {
   if (!BeginPanel(m, "Program")) return ImGui::End();

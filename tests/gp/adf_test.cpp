@@ -104,9 +104,7 @@ const char* const kBothCalled =
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Parameters
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 TEST_CASE("ADF parameters resolve to every default and read back", "[gp][adf]") {
   CHECK(ResolvedParams("adf", base::Json()) == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8,
@@ -153,9 +151,7 @@ TEST_CASE("bad ADF parameters are located by JSON path", "[gp][adf]") {
   CHECK(ParamsError("[]") == "/method: expected an object, found an array");
 }
 
-// ---------------------------------------------------------------------------------------------
-// Initialisation and variation
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Initialisation and variation ----------------------------------------------------------
 
 TEST_CASE("ADF individuals start valid, full and in their own alphabets", "[gp][adf]") {
   AdfParams p = ParamsFrom(R"J({"adf_init_depth": 2, "adf_max_depth": 3, "adf_count": 3})J");
@@ -266,9 +262,7 @@ TEST_CASE("ADF reproduction copies the winners when nothing varies", "[gp][adf]"
   CHECK(m.Individual(0) == w0);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Evaluation and measures
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Evaluation and measures ---------------------------------------------------------------
 
 TEST_CASE("a hand-written ADF individual runs and measures as worked out by hand", "[gp][adf]") {
   AdfMethod m;
@@ -311,9 +305,7 @@ TEST_CASE("SC and EC are at least the size for every individual", "[gp][adf]") {
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Program text
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Program text --------------------------------------------------------------------------
 
 TEST_CASE("ADF program text round-trips for random individuals", "[gp][adf]") {
   for (const char* config : {"{}", R"J({"adf_count": 3, "adf_args": 4, "init": "ramped"})J",
@@ -381,9 +373,7 @@ TEST_CASE("ADF program text errors are located", "[gp][adf]") {
   CHECK(one.Run(0, CountingInputs(10, 0)).m2 == 12);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Saving, resuming and determinism
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Saving, resuming and determinism ------------------------------------------------------
 
 TEST_CASE("an ADF population saves, loads and resumes exactly", "[gp][adf]") {
   AdfParams p = ParamsFrom(R"J({"subtree_mutation_probability": 0.2, "adf_count": 3})J");
@@ -434,9 +424,7 @@ TEST_CASE("ADF breeding golden hash", "[gp][adf][golden]") {
   CHECK(Tournaments(&options, rng2, 400) == "08a56dc50dec18f2");
 }
 
-// ---------------------------------------------------------------------------------------------
-// A short run through the experiment layer
-// ---------------------------------------------------------------------------------------------
+// [SECTION] A short run through the experiment layer ----------------------------------------------
 
 // The recipe of the per-method golden hashes of tests/exp/run_test.cpp (RunHash): statistics,
 // champion and final world of a short run must be identical everywhere.

@@ -131,9 +131,7 @@ const std::vector<std::string> kShortRun = {"evolution.population=20", "evolutio
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Parameters
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Parameters ----------------------------------------------------------------------------
 
 TEST_CASE("ARL parameters resolve to every default and read back", "[gp][arl]") {
   CHECK(ResolvedParams("arl", base::Json()) == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8,
@@ -165,9 +163,7 @@ TEST_CASE("bad ARL parameters are located by JSON path", "[gp][arl]") {
   CHECK(error(R"J({"max_depth": 2})J") == "/method/init_depth: init_depth 4 exceeds max_depth 2");
 }
 
-// ---------------------------------------------------------------------------------------------
-// Epochs: block discovery and generalisation
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Epochs: block discovery and generalisation --------------------------------------------
 
 TEST_CASE("an epoch generalises the promising child's blocks into functions", "[gp][arl]") {
   ArlMethod m;
@@ -258,9 +254,7 @@ TEST_CASE("the dynamic threshold follows the peak entropy since the last epoch",
   CHECK(epochs == std::vector<int>{0, 0, 0, 1, 1, 1, 1, 2, 2});
 }
 
-// ---------------------------------------------------------------------------------------------
-// Utility and removal
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Utility and removal -------------------------------------------------------------------
 
 TEST_CASE("the function set grows at epochs and shrinks as utility runs out", "[gp][arl]") {
   ArlParams p;
@@ -365,9 +359,7 @@ TEST_CASE("an individual too large once inlined is replaced by a newcomer", "[gp
   CHECK(ValidateProgram(m.Individual(0), p.tree.Limits()).empty());
 }
 
-// ---------------------------------------------------------------------------------------------
-// Complexity
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Complexity ----------------------------------------------------------------------------
 
 TEST_CASE("ARL complexity: size counts calls as one, SC adds bodies, EC expands", "[gp][arl]") {
   ArlMethod m;
@@ -393,9 +385,7 @@ TEST_CASE("ARL complexity: size counts calls as one, SC adds bodies, EC expands"
   CHECK(withCalls > 0);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Program text
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Program text --------------------------------------------------------------------------
 
 TEST_CASE("ARL program text is self-contained and round-trips", "[gp][arl]") {
   ArlMethod m = Evolved(11, 20, 6);
@@ -503,9 +493,7 @@ TEST_CASE("function ids and epochs stop at the largest int instead of overflowin
   CHECK(ds.empty());
 }
 
-// ---------------------------------------------------------------------------------------------
-// Saving, loading, determinism
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Saving, loading, determinism ----------------------------------------------------------
 
 TEST_CASE("an ARL population saves, loads and continues exactly", "[gp][arl]") {
   ArlMethod m = Evolved(14, 20, 5);

@@ -80,9 +80,7 @@ bool SameBehaviour(const MaProgram& a, const MaProgram& b, base::Rng& rng) {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Compression and expansion
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Compression and expansion -------------------------------------------------------------
 
 TEST_CASE("compression cuts at the depth and expansion gives the subtree back", "[gp][ma]") {
   const std::string original = "(m1 (Add (Mul s0 (Sub s1 2)) (Div l0 3)))\n(m2 (SHL s2 (XOR s3 (OR l1 l2))))\n";
@@ -190,9 +188,7 @@ TEST_CASE("expansion keeps the behaviour and drops modules no longer used", "[gp
   CHECK(dropped > 5);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Crossover and canonical form
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Crossover and canonical form ----------------------------------------------------------
 
 TEST_CASE("crossover carries the modules a moved subtree calls, and drops those no longer called", "[gp][ma]") {
   const std::string donorText =
@@ -290,9 +286,7 @@ TEST_CASE("with compression and expansion off, ma breeds exactly like the tree m
   for (int i = 0; i < 12; ++i) CHECK(m.ProgramText(i) == t.ProgramText(i));
 }
 
-// ---------------------------------------------------------------------------------------------
-// Complexity and statistics
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Complexity and statistics -------------------------------------------------------------
 
 TEST_CASE("size, SC and EC of a program with modules, checked by hand", "[gp][ma]") {
   MaMethod m;
@@ -332,9 +326,7 @@ TEST_CASE("the example of docs/methods/ma.md is canonical and measures as docume
   CHECK(c.evaluational == 17);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Text, parameters, saving
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Text, parameters, saving --------------------------------------------------------------
 
 TEST_CASE("program text of evolved individuals round-trips exactly", "[gp][ma]") {
   MaMethod m = Evolved(11, 40, 600);
@@ -440,9 +432,7 @@ TEST_CASE("a saved ma champion runs again as a controller", "[gp][ma]") {
   CHECK(cmd.right == expected.right);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Need-based rates
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Need-based rates ----------------------------------------------------------------------
 
 TEST_CASE("need-based rates move from compression to expansion as diversity falls or modules grow",
           "[gp][ma]") {
@@ -489,9 +479,7 @@ TEST_CASE("adaptive rates follow the generations and are saved with the populati
   CHECK(testing::First(ds) == "/: missing 'rates': a population with adaptive_rates saves them");
 }
 
-// ---------------------------------------------------------------------------------------------
-// Golden run
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Golden run ----------------------------------------------------------------------------
 
 // Checked by the native and the WebAssembly test binaries alike (RunHash, as the per-method
 // golden hashes of tests/exp/run_test.cpp).

@@ -107,9 +107,7 @@ void CheckCorruptedStates(Method* m) {
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Parameters and the registry
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Parameters and the registry -----------------------------------------------------------
 
 TEST_CASE("method parameters resolve to every default and read back", "[gp]") {
   CHECK(ResolvedParams("tree", base::Json()) == ParseJsonOrFail(R"J({"init": "full", "init_depth": 4, "max_depth": 8,
@@ -168,9 +166,7 @@ TEST_CASE("the registry's defaults are what a method made without parameters rep
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Saved states, whatever the method
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Saved states, whatever the method -----------------------------------------------------
 
 TEST_CASE("corrupted saved states fail with located errors and change nothing", "[gp]") {
   const std::pair<const char*, const char*> configs[] = {
@@ -222,9 +218,7 @@ TEST_CASE("definitions wider than a call node can hold are rejected by every met
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Tree method
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Tree method ---------------------------------------------------------------------------
 
 TEST_CASE("the tree method breeds valid individuals within its limits", "[gp]") {
   TreeParams params;
@@ -330,9 +324,7 @@ TEST_CASE("corrupt tree populations are rejected with located errors", "[gp]") {
   CHECK(m.PopulationSize() == 1);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Linear method
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Linear method -------------------------------------------------------------------------
 
 TEST_CASE("the linear method breeds valid individuals within its limit", "[gp]") {
   LinearParams params;
@@ -425,9 +417,7 @@ TEST_CASE("corrupt linear populations are rejected with located errors", "[gp]")
   CHECK(m.PopulationSize() == 0);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Determinism
-// ---------------------------------------------------------------------------------------------
+// [SECTION] Determinism ---------------------------------------------------------------------------
 
 TEST_CASE("tree GP golden hash", "[gp]") {
   TreeMethod m;

@@ -60,7 +60,7 @@ template <typename Individual, typename Parse>
 bool LoadPopulation(const base::Json& json, std::string_view method, Parse parse, std::vector<Individual>* population,
                     base::Diagnostics* errors, const SavedKeys& extra = {});
 
-// --- Implementation ---------------------------------------------------------------------------
+// [SECTION] Implementation ------------------------------------------------------------------------
 
 namespace detail {
 // LoadPopulation without the individuals' type: `parse` keeps each individual itself.
