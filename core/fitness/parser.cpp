@@ -103,6 +103,8 @@ class Parser {
   void ReportUnknown(const Token& name);
 
   // Nodes.
+  /// A node of `kind` located at `at`.
+  static Node NodeAt(const Token& at, NodeKind kind);
   int AddNode(Node node);
   int AddUnary(const Token& at, OpCode op, int a);
   int AddBinary(const Token& at, NodeKind kind, OpCode op, int a, int b);
@@ -316,11 +318,8 @@ int Parser::ParsePrecedence(Precedence min) {
 
 // number := NUMBER
 int Parser::Number() {
-  Node n;
-  n.kind = NodeKind::kNumber;
+  Node n = NodeAt(Previous(), NodeKind::kNumber);
   n.number = Previous().number;
-  n.line = Previous().line;
-  n.column = Previous().column;
   return AddNode(n);
 }
 
@@ -347,10 +346,7 @@ int Parser::Not() {
 // conditional := "if" expression "then" expression "else" expression
 int Parser::Conditional() {
   const Token& word = Previous();
-  Node n;
-  n.kind = NodeKind::kIf;
-  n.line = word.line;
-  n.column = word.column;
+  Node n = NodeAt(word, NodeKind::kIf);
   n.a = Expression();
   if (!Expect(TokenKind::kThen, "expected 'then' after the condition of the 'if' at " + At(word.line, word.column)))
     return kNoNode;
@@ -481,12 +477,9 @@ int Parser::Index(const Token& name) {
   if (!Expect(TokenKind::kRightBracket, "expected ']' to close the '[' at " + At(open.line, open.column)) ||
       first < 0 || index == kNoNode)
     return kNoNode;
-  Node n;
-  n.kind = NodeKind::kIndex;
+  Node n = NodeAt(name, NodeKind::kIndex);
   n.a = index;
   n.slot = first;
-  n.line = name.line;
-  n.column = name.column;
   return AddNode(n);
 }
 
@@ -523,6 +516,14 @@ int Parser::Assign(int left) {
 
 // [SECTION] Nodes ---------------------------------------------------------------------------------
 
+Node Parser::NodeAt(const Token& at, NodeKind kind) {
+  Node n;
+  n.kind = kind;
+  n.line = at.line;
+  n.column = at.column;
+  return n;
+}
+
 int Parser::AddNode(Node node) {
   if (fatal_) return kNoNode;
   if (static_cast<int>(script_->nodes.size()) >= kMaxNodes) {
@@ -538,34 +539,25 @@ int Parser::AddNode(Node node) {
 
 int Parser::AddUnary(const Token& at, OpCode op, int a) {
   if (a == kNoNode) return kNoNode;
-  Node n;
-  n.kind = NodeKind::kUnary;
+  Node n = NodeAt(at, NodeKind::kUnary);
   n.op = op;
   n.a = a;
-  n.line = at.line;
-  n.column = at.column;
   return AddNode(n);
 }
 
 int Parser::AddBinary(const Token& at, NodeKind kind, OpCode op, int a, int b) {
   if (a == kNoNode || b == kNoNode) return kNoNode;
-  Node n;
-  n.kind = kind;
+  Node n = NodeAt(at, kind);
   n.op = op;
   n.a = a;
   n.b = b;
-  n.line = at.line;
-  n.column = at.column;
   return AddNode(n);
 }
 
 int Parser::AddLeaf(const Token& at, NodeKind kind, int slot, OpCode op) {
-  Node n;
-  n.kind = kind;
+  Node n = NodeAt(at, kind);
   n.op = op;
   n.slot = slot;
-  n.line = at.line;
-  n.column = at.column;
   return AddNode(n);
 }
 
