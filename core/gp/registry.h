@@ -16,6 +16,7 @@
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
 #include "core/gp/method.h"
+#include "core/gp/param_table.h"
 
 namespace kgp::gp {
 
@@ -36,7 +37,8 @@ struct MethodInfo {
   const char* summary;  ///< one sentence for tooltips and help texts
   const char* colour;   ///< "#3b6fb6": the method's colour in every plot (a colour-blind-safe set)
   MethodFactory create;
-  base::Json (*defaults)();                ///< every parameter at its default, as Method::Params(), from
+  base::Json (*defaults)();                ///< every parameter at its default, as Method::Params()
+  std::vector<ParamSpec> (*parameters)();  ///< every parameter key: kind, range, meaning (in table order), from
                                            ///< the parameter tables (no method is built)
   Rating paper[kCriterionCount];           ///< the paper's Table 3.3 row, by Criterion
 };
@@ -51,6 +53,11 @@ int MethodRank(std::string_view name);
 std::vector<std::string> MethodNames();
 /// `name`'s title ("ADF HGP"), or `name` itself for an unregistered method.
 std::string MethodTitle(std::string_view name);
+/// The parameter `key` of method `method`, or nullptr if either is unknown.
+const ParamSpec* FindParameter(std::string_view method, std::string_view key);
+/// A parameter's meaning and what it accepts, for tooltips: "depth limit of each result tree
+/// (an integer, 0 to 64)".
+std::string DescribeParameter(const ParamSpec& spec);
 
 /// A new method `name` configured by `params` (its parameter object, without the name; null
 /// means all defaults). `jsonPath` is the JSON pointer of `params`, used to locate errors; an

@@ -31,14 +31,15 @@ struct TreeParams {
 /// max_depth.
 inline constexpr ParamField<TreeParams> kTreeParamTable[] = {
     Field<&TreeParams::init>("init", kTreeInitNames, "how initial trees are built"),
-    Field<&TreeParams::maxDepth>("max_depth", 0, kMaxTreeDepth, "depth limit of each result tree"),
+    Field<&TreeParams::maxDepth>("max_depth", 0, kMaxTreeDepth, "depth limit of each result tree; deeper offspring are rejected"),
     Field<&TreeParams::initDepth>("init_depth", 0, kMaxTreeDepth, "depth of initial trees, up to max_depth"),
     Field<&TreeParams::maxSize>("max_size", 1, kMaxTreeNodes, "node limit of each result tree"),
-    Field<&TreeParams::crossoverProbability>("crossover_probability", 0, 1, "chance of crossover per breeding"),
+    Field<&TreeParams::crossoverProbability>("crossover_probability", 0, 1,
+                                                 "chance that the copied winners are crossed over, not just reproduced"),
     Field<&TreeParams::crossoverPoints>("crossover_points", kPointSelectionNames,
-                                        "how crossover and mutation points are chosen"),
+                                        "how crossover and mutation points are chosen (koza: 90 % at functions, 10 % at leaves)"),
     Field<&TreeParams::subtreeMutationProbability>("subtree_mutation_probability", 0, 1,
-                                                   "chance of a subtree mutation per child"),
+                                                   "chance of a subtree mutation per child (0 in the paper)"),
     Field<&TreeParams::mutationDepth>("mutation_depth", 0, kMaxTreeDepth,
                                       "depth of the subtrees mutation makes, up to max_depth"),
 };

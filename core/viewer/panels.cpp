@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -133,28 +134,23 @@ const char* ExperimentKeyTooltip(const std::string& key) {
       {"measured_motors", "The script's m1, m2 are the wheel speeds the body really achieved, not the commands."},
       {"enabled", "Relocate a robot that has made no progress for a while."},
       {"seed", "Seeds every random choice: the same experiment and seed give the same run everywhere."},
-      {"max_depth", "Deepest tree allowed; deeper offspring are rejected."},
-      {"max_size", "Largest program allowed (nodes)."},
-      {"init", "How the first random trees are built (full, grow, ramped half-and-half)."},
-      {"init_depth", "Depth of the first random trees."},
-      {"crossover_probability", "Chance that the copied winners are crossed over rather than just reproduced."},
-      {"subtree_mutation_probability", "Chance that a child gets a random new subtree (0 in the paper)."},
-      {"mutation_depth", "Depth of the random subtrees mutation inserts."},
-      {"crossover_points", "How crossover points are chosen (koza: 90% at functions, 10% at leaves)."},
-  };
+  };  // a method's own keys are described by its parameter table (gp::FindParameter)
   auto it = kTips.find(key);
   return it == kTips.end() ? nullptr : it->second;
 }
 
 namespace {
 
+// The tooltip of a key of the experiment panel's object: a method parameter's from its table.
+using KeyTooltip = std::function<std::string(const std::string& key)>;
+
 // One editable field per scalar of a JSON object; nested objects become tree nodes.
-bool EditJsonObject(base::Json* object, const char* defaultTip) {
+bool EditJsonObject(base::Json* object, const KeyTooltip& tooltipOf) {
   bool changed = false;
   for (auto it = object->begin(); it != object->end(); ++it) {
     const std::string& key = it.key();
     base::Json& v = it.value();
-    const char* tip = ExperimentKeyTooltip(key);
+    const std::string tip = tooltipOf(key);
     ImGui::PushID(key.c_str());
     if (v.is_boolean()) {
       bool b = v.get<bool>();
@@ -170,16 +166,33 @@ bool EditJsonObject(base::Json* object, const char* defaultTip) {
       if (ImGui::InputText(key.c_str(), &s)) v = s, changed = true;
     } else if (v.is_object()) {
       if (ImGui::TreeNode(key.c_str())) {
-        changed = EditJsonObject(&v, defaultTip) || changed;
+        changed = EditJsonObject(&v, tooltipOf) || changed;
         ImGui::TreePop();
       }
     } else {
       ImGui::TextDisabled("%s: (%s)", key.c_str(), base::JsonTypeName(v).data());
     }
-    Tooltip(tip ? tip : defaultTip);
+    Tooltip(tip.c_str());
     ImGui::PopID();
   }
   return changed;
+}
+
+// ExperimentKeyTooltip, else `fallback`.
+KeyTooltip Tooltips(const char* fallback) {
+  return [fallback](const std::string& key) {
+    const char* tip = ExperimentKeyTooltip(key);
+    return std::string(tip ? tip : fallback);
+  };
+}
+
+// The method's parameter table says what each of its keys is.
+KeyTooltip MethodTooltips(std::string method) {
+  return [method](const std::string& key) {
+    if (key == "name") return std::string("The GP method (choose it above).");
+    const gp::ParamSpec* spec = gp::FindParameter(method, key);
+    return spec ? gp::DescribeParameter(*spec) : std::string("A parameter of the method (docs/gp-methods.md).");
+  };
 }
 
 void DrawPresets(App& app, App::Impl& m) {
@@ -256,11 +269,11 @@ void DrawExperimentPanel(App& app, App::Impl& m) {
   Tooltip(ExperimentKeyTooltip("seed"));
   DrawMethodChoice(m);
   if (ImGui::CollapsingHeader("Method parameters", ImGuiTreeNodeFlags_DefaultOpen))
-    m.draftDirty = EditJsonObject(&m.draft["method"], "A parameter of the method (docs/gp-methods.md).") || m.draftDirty;
+    m.draftDirty = EditJsonObject(&m.draft["method"], MethodTooltips(m.draft["method"].value("name", ""))) || m.draftDirty;
   if (ImGui::CollapsingHeader("Evolution", ImGuiTreeNodeFlags_DefaultOpen))
-    m.draftDirty = EditJsonObject(&m.draft["evolution"], "An evolution parameter (docs/evolution.md).") || m.draftDirty;
+    m.draftDirty = EditJsonObject(&m.draft["evolution"], Tooltips("An evolution parameter (docs/evolution.md).")) || m.draftDirty;
   if (ImGui::CollapsingHeader("Task parameters") && m.draft["task"].contains("params"))
-    m.draftDirty = EditJsonObject(&m.draft["task"]["params"], "A param of the fitness script.") || m.draftDirty;
+    m.draftDirty = EditJsonObject(&m.draft["task"]["params"], Tooltips("A param of the fitness script.")) || m.draftDirty;
   ImGui::PopItemWidth();
   ImGui::BeginDisabled(!m.draftDirty);
   if (ImGui::Button("Apply and restart")) ApplyDraft(app, m);

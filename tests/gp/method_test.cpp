@@ -166,6 +166,27 @@ TEST_CASE("the registry's defaults are what a method made without parameters rep
   }
 }
 
+TEST_CASE("the registry describes every parameter a method writes, and no other", "[gp]") {
+  for (const MethodInfo& info : Methods()) {
+    INFO(info.name);
+    const base::Json defaults = info.defaults();
+    const std::vector<ParamSpec> specs = info.parameters();
+    CHECK(specs.size() == defaults.size());
+    for (const ParamSpec& spec : specs) {
+      INFO(spec.key);
+      CHECK(defaults.contains(std::string(spec.key)));
+      CHECK(FindParameter(info.name, spec.key) != nullptr);
+      CHECK_FALSE(spec.doc.empty());
+    }
+  }
+  CHECK(FindParameter("tree", "adf_count") == nullptr);  // an ADF key, not a tree one
+  CHECK(FindParameter("adf", "max_depth") != nullptr);    // the hierarchical methods extend tree's
+  CHECK(FindParameter("nope", "max_depth") == nullptr);
+  CHECK(DescribeParameter(*FindParameter("tree", "max_size")) == "Node limit of each result tree (an integer, 1 to 2048).");
+  CHECK(DescribeParameter(*FindParameter("linear", "memory")).find("(true or false).") != std::string::npos);
+  CHECK(DescribeParameter(*FindParameter("tree", "init")).find("(full | grow | ramped).") != std::string::npos);
+}
+
 // [SECTION] Saved states, whatever the method -----------------------------------------------------
 
 TEST_CASE("corrupted saved states fail with located errors and change nothing", "[gp]") {
