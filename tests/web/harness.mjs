@@ -9,7 +9,7 @@ import { chromium } from 'playwright-core';
 
 export { serve } from '../../web/serve.mjs';
 
-/** DESIGN §3: WebGL2 in headless Chromium needs ANGLE's SwiftShader, not --use-gl=swiftshader. */
+/** WebGL2 in headless Chromium needs ANGLE's SwiftShader; --use-gl=swiftshader would disable WebGL. */
 export const CHROMIUM_FLAGS = [
   '--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
