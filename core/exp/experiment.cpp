@@ -56,8 +56,9 @@ bool ReadSensorArray(const Json& j, std::int32_t* out, int lo, int hi) {
 void ReadCases(ObjectReader& r, std::vector<exp::StandardCase>* cases) {
   const Json* list = r.Get("cases");
   if (!list) return;
-  if (!list->is_array() || list->empty()) {
-    r.Error("cases", "expected a non-empty array of {\"s\": [8 values], \"l\": [8 values]}");
+  if (!list->is_array() || list->empty() || list->size() > static_cast<std::size_t>(kMaxStandardCases)) {
+    r.Error("cases", "expected an array of 1 to " + std::to_string(kMaxStandardCases) +
+                         " {\"s\": [8 values], \"l\": [8 values]}");
     return;
   }
   cases->clear();
@@ -219,7 +220,8 @@ bool LoadExperiment(std::string_view text, const std::string& file, const FileRe
     if (const Json* w = r.Get("world")) ReadWorld(*w, "/world", folder, read, &def.world, errors, unknown);
     else r.Error("", "missing required key 'world'");
     if (const Json* tw = r.Get("test_worlds")) {
-      if (!tw->is_array()) r.Error("test_worlds", "expected an array of worlds");
+      if (!tw->is_array() || tw->size() > static_cast<std::size_t>(kMaxTestWorlds))
+        r.Error("test_worlds", "expected an array of at most " + std::to_string(kMaxTestWorlds) + " worlds");
       for (std::size_t i = 0; tw->is_array() && i < tw->size(); ++i) {
         sim::WorldDef w;
         if (ReadWorld((*tw)[i], base::JoinPath("/test_worlds", i), folder, read, &w, errors, unknown))

@@ -26,6 +26,11 @@ namespace kgp::exp {
 
 inline constexpr const char* kExperimentKind = "experiment/1";
 
+/// Most standard cases (every individual is scored on each, every generation) and test worlds
+/// (a classification runs the champion on each for kClassifySteps steps).
+inline constexpr int kMaxStandardCases = 64;
+inline constexpr int kMaxTestWorlds = 16;
+
 /// Reads the file at `path` into `text`; false with `error` set if it cannot.
 using FileReader = std::function<bool(const std::string& path, std::string* text, std::string* error)>;
 

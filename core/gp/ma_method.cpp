@@ -335,6 +335,11 @@ bool ParseMaProgram(std::string_view text, const MaParams& params, MaProgram* ou
     program.arities.push_back(f.arity);
   }
   CanonicalizeModules(&program);
+  const std::string problem = EvaluationalComplexityProblem(MeasureMaProgram(program));
+  if (!problem.empty()) {
+    errors->push_back(base::TextError(1, 1, problem));
+    return false;
+  }
   *out = std::move(program);
   return true;
 }

@@ -1,5 +1,7 @@
 #include "core/gp/tree_calls.h"
 
+#include <cstdio>
+
 #include <algorithm>
 
 #include "core/base/assert.h"
@@ -122,6 +124,15 @@ Complexity MeasureWithCalls(const std::vector<const Tree*>& trees, const Functio
   for (std::size_t f = 0; f < functions.size(); ++f)
     if (reached[f]) c.structural += static_cast<double>(functions[f].size());
   return c;
+}
+
+std::string EvaluationalComplexityProblem(const Complexity& c) {
+  if (c.evaluational <= kMaxEvaluationalComplexity) return "";
+  char work[32];
+  std::snprintf(work, sizeof work, "%.3g", c.evaluational);
+  return std::string("one run of the program evaluates ") + work + " nodes (its EC), more than the limit of " +
+         std::to_string(static_cast<long long>(kMaxEvaluationalComplexity)) +
+         ": its functions call each other too often";
 }
 
 }  // namespace kgp::gp

@@ -10,6 +10,7 @@
 #ifndef KGP_GP_TREE_CALLS_H
 #define KGP_GP_TREE_CALLS_H
 
+#include <string>
 #include <vector>
 
 #include "core/gp/method.h"
@@ -46,6 +47,16 @@ void MarkReachable(const Tree& tree, const FunctionTable& functions, std::vector
 
 /// Size, SC and EC of a program made of `trees` (the result branches) over `functions`.
 Complexity MeasureWithCalls(const std::vector<const Tree*>& trees, const FunctionTable& functions);
+
+/// Most node evaluations one run of a program read from text or a snapshot may take (its EC).
+/// Calls can nest so that the work doubles at each level (a function that calls the one
+/// before it twice); past this a program would take a good part of a second per control step.
+/// Evolved programs stay far below it (their EC is in the hundreds or thousands), and the
+/// largest ADF program the limits allow (2 result trees of 2048 calls of 2048-node bodies)
+/// fits.
+inline constexpr double kMaxEvaluationalComplexity = 16777216;  // 2^24
+/// "" if `c` is within kMaxEvaluationalComplexity, else why not (for an error message).
+std::string EvaluationalComplexityProblem(const Complexity& c);
 
 }  // namespace kgp::gp
 

@@ -321,6 +321,11 @@ bool ParseDefinedProgram(std::string_view text, const TreeLimits& limits, const 
   TextScanner scanner(text, false);
   std::vector<FunctionDefinition> functions;
   while (StartsDefinition(&scanner)) {
+    if (functions.size() == static_cast<std::size_t>(kMaxDefinitions)) {
+      errors->push_back(ErrorAt(scanner.Peek(), "more than " + std::to_string(kMaxDefinitions) +
+                                                    " function definitions (the limit of a program text)"));
+      return false;
+    }
     FunctionDefinition f;
     if (!ParseDefinition(&scanner, functions, bodyLimits, &f, errors)) return false;
     functions.push_back(std::move(f));

@@ -52,6 +52,10 @@ struct DefinedProgram {
 
 /// An error at the name of parsed definition `function`.
 base::Diagnostic ErrorAtName(const FunctionDefinition& function, std::string message);
+/// Most "(defun ...)" forms one program text may hold: more than any method keeps (MA's
+/// max_modules and ARL's max_functions are at most 256), and a bound on the parser's work.
+inline constexpr int kMaxDefinitions = 256;
+
 /// The call names and arities of `functions`, for FormatTree and ParseTree.
 TreeSymbols SymbolsOf(const std::vector<FunctionDefinition>& functions);
 /// One "(defun ...)" line per function, in order, then FormatTreeProgram.
@@ -59,8 +63,9 @@ std::string FormatDefinedProgram(const DefinedProgram& program);
 /// Parses "(defun NAME (ARG0 ... ARGk) body)" forms, then the two result trees. A function
 /// name is a symbol that is not a primitive, an input, an ARG, m1, m2, defun or an earlier
 /// definition; the parameters are ARG0, ARG1, ... in order; a body may call only earlier
-/// definitions. Bodies are checked against `bodyLimits`, result trees against `limits`. On
-/// failure returns false with one located error and leaves *out unchanged.
+/// definitions. Bodies are checked against `bodyLimits`, result trees against `limits`; at most
+/// kMaxDefinitions definitions. On failure returns false with one located error and leaves
+/// *out unchanged.
 bool ParseDefinedProgram(std::string_view text, const TreeLimits& limits, const TreeLimits& bodyLimits,
                          DefinedProgram* out, base::Diagnostics* errors);
 

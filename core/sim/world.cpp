@@ -70,6 +70,7 @@ static std::size_t FreeSlot(std::vector<Slot>& slots) {
 
 RobotId World::AddRobot(const RobotDef& def) {
   Impl& w = *impl_;
+  if (RobotCount() >= static_cast<std::size_t>(kMaxRobots)) return {};
   std::size_t index = FreeSlot(w.robots);
   RobotSlot& s = w.robots[index];
   s.alive = true;
@@ -121,6 +122,7 @@ bool World::SetMotors(RobotId id, MotorCommand command) {
 
 ObjectId World::AddObject(const ObjectDef& def) {
   Impl& w = *impl_;
+  if (Objects().size() >= static_cast<std::size_t>(kMaxObjects)) return {};
   std::size_t index = FreeSlot(w.objects);
   ObjectSlot& o = w.objects[index];
   o.alive = true;

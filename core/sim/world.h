@@ -93,6 +93,7 @@ class World {
   const RobotState* FindRobot(RobotId id) const;
   /// The state of a live robot (asserts on a stale id).
   const RobotState& Robot(RobotId id) const;
+  /// A stale (invalid) id if the world already holds kMaxRobots robots.
   RobotId AddRobot(const RobotDef& def);
   bool RemoveRobot(RobotId id);
   /// Teleports a robot (mm, degrees) and re-reads its sensors; false if stale.
@@ -100,6 +101,7 @@ class World {
 
   // --- Objects ------------------------------------------------------------------------------
 
+  /// A stale (invalid) id if the world already holds kMaxObjects objects.
   ObjectId AddObject(const ObjectDef& def);
   bool RemoveObject(ObjectId id);
   /// Moves an object to `pos` (mm) and `angleDeg`; false if stale.

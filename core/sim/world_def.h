@@ -41,6 +41,12 @@ inline bool IsRectangle(ObjectType t) {
   return t == ObjectType::kBrick || t == ObjectType::kBox || t == ObjectType::kLightBox;
 }
 
+/// Most robots and objects a world holds. A step's work grows with them (contacts between
+/// robots, rays against the objects near each sensor), so world files, experiments and edits
+/// are held to these (docs/file-formats.md, "Limits").
+inline constexpr int kMaxRobots = 100;
+inline constexpr int kMaxObjects = 1024;
+
 /// The Khepera I model shared by all robots of a world.
 struct KheperaDef {
   double diameter = 55;       ///< mm

@@ -89,12 +89,17 @@ void ReadNoise(const Json& j, const std::string& path, NoiseDef* n, Diagnostics*
   r.Number("light", &n->light, 0, 0.5);
 }
 
+// Reads the array `key` of at most `limit` items (what is the limit, for the message).
 template <class ReadItem>
-void ReadArray(ObjectReader& r, const char* key, ReadItem readItem) {
+void ReadArray(ObjectReader& r, const char* key, int limit, const char* what, ReadItem readItem) {
   const Json* items = r.Get(key);
   if (!items) return;
   if (!items->is_array()) {
     r.Error(key, "expected an array, found " + std::string(base::JsonTypeName(*items)));
+    return;
+  }
+  if (items->size() > static_cast<std::size_t>(limit)) {
+    r.Error(key, std::to_string(items->size()) + " " + what + ": a world holds at most " + std::to_string(limit));
     return;
   }
   for (std::size_t i = 0; i < items->size(); ++i) readItem((*items)[i], base::JoinPath(r.PathOf(key), i));
@@ -137,8 +142,10 @@ bool WorldFromJson(const Json& json, const std::string& path, WorldDef* out, Dia
     r.Bool("light_occlusion", &w.lightOcclusion);
     if (const Json* k = r.Get("khepera")) ReadKhepera(*k, r.PathOf("khepera"), &w.khepera, ds, unknown);
     if (const Json* n = r.Get("noise")) ReadNoise(*n, r.PathOf("noise"), &w.noise, ds, unknown);
-    ReadArray(r, "objects", [&](const Json& j, const std::string& p) { ReadObject(j, p, &w, ds, unknown); });
-    ReadArray(r, "robots", [&](const Json& j, const std::string& p) { ReadRobot(j, p, &w, ds, unknown); });
+    ReadArray(r, "objects", kMaxObjects, "objects",
+              [&](const Json& j, const std::string& p) { ReadObject(j, p, &w, ds, unknown); });
+    ReadArray(r, "robots", kMaxRobots, "robots",
+              [&](const Json& j, const std::string& p) { ReadRobot(j, p, &w, ds, unknown); });
   }
   if (!base::HasErrorsSince(*ds, before))
     CheckPlacement(w, path, ds);
@@ -291,6 +298,11 @@ bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
     ds->push_back(At(last, "incomplete record: expected type,x,y,angle,more"));
     return false;
   }
+  if (records / kFields > static_cast<std::size_t>(kMaxObjects)) {
+    ds->push_back(At(tokens[kBitmapWords], std::to_string(records / kFields) + " objects: a world holds at most " +
+                                               std::to_string(kMaxObjects)));
+    return false;
+  }
   for (std::size_t r = kBitmapWords; r < tokens.size(); r += kFields) {
     double v[kFields];
     for (int f = 0; f < kFields; ++f) {
@@ -299,10 +311,18 @@ bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
         return false;
       }
     }
+    if (!(v[1] >= 0 && v[1] <= kClassicSize && v[2] >= 0 && v[2] <= kClassicSize)) {
+      ds->push_back(At(tokens[r + 1], "the object's centre (" + std::string(tokens[r + 1].text) + ", " +
+                                          std::string(tokens[r + 2].text) + ") lies outside the 1000 x 1000 arena"));
+      return false;
+    }
     ObjectDef o;
-    // Classic frame: origin top-left, y down, angles clockwise on screen; ours is y up.
+    // Classic frame: origin top-left, y down, angles clockwise on screen; ours is y up. Any
+    // angle is a rotation: it is brought into [-180, 180) (fmod is exact).
     o.pos = {v[1], kClassicSize - v[2]};
-    o.angle = -v[3];
+    o.angle = std::fmod(-v[3], 360.0);
+    if (o.angle >= 180) o.angle -= 360;
+    if (o.angle < -180) o.angle += 360;
     int type = v[0] >= 0 && v[0] <= 2 ? static_cast<int>(v[0]) : -1;  // no out-of-range conversion
     if (type < 0 || v[0] != type) {
       ds->push_back(At(tokens[r], "unknown object type " + std::string(tokens[r].text) + " (0 brick, 1 lamp, 2 cork)"));

@@ -330,6 +330,7 @@ void DrawWorldWindow(App& app, App::Impl& m) {
     WorldViewStyle style = m.style;
     if (app.GetSpeed() == Speed::kTurbo && app.Running()) style.sensorRays = style.trace = false;  // lighter
     m.view.Draw("##world", app.Main().World(), &app.Main(), ImVec2(-1, -1), style);
+    if (!m.view.notice.empty()) app.Notify(m.view.notice, true), m.view.notice.clear();
   }
   ImGui::End();
 }

@@ -73,8 +73,9 @@ bool Session::MoveObject(sim::ObjectId id, sim::Vec2 pos, double angleDeg) {
 }
 
 sim::ObjectId Session::AddObject(const sim::ObjectDef& def) {
-  doc_.world.objects.push_back(def);
-  return run_->World().AddObject(def);
+  const sim::ObjectId id = run_->World().AddObject(def);
+  if (run_->World().FindObject(id)) doc_.world.objects.push_back(def);  // else the world is full
+  return id;
 }
 
 bool Session::RemoveObject(sim::ObjectId id) {

@@ -61,6 +61,7 @@ class Session {
 
   /// Moves an object (mm, degrees); false if `id` is stale.
   bool MoveObject(sim::ObjectId id, sim::Vec2 pos, double angleDeg);
+  /// A stale id (and nothing added) when the world holds sim::kMaxObjects objects.
   sim::ObjectId AddObject(const sim::ObjectDef& def);
   bool RemoveObject(sim::ObjectId id);
   /// Teleports robot `index` (its start pose in the document moves too).

@@ -252,6 +252,8 @@ void WorldView::ApplyTool(const sim::World& world, Session* session, sim::Vec2 a
   }
   selection = {};
   selection.object = session->AddObject(NewObjectFor(tool, at));
+  if (!world.FindObject(selection.object))
+    notice = "The world holds " + std::to_string(sim::kMaxObjects) + " objects, the most it can: delete one first";
 }
 
 }  // namespace kgp::viewer

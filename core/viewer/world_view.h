@@ -5,6 +5,8 @@
 #ifndef KGP_VIEWER_WORLD_VIEW_H
 #define KGP_VIEWER_WORLD_VIEW_H
 
+#include <string>
+
 #include "core/sim/world.h"
 #include "core/viewer/session.h"
 #include "imgui.h"
@@ -41,6 +43,8 @@ class WorldView {
 
   Tool tool = Tool::kSelect;
   Selection selection;
+  /// What the last click could not do ("the world holds ... objects"); the app shows and clears it.
+  std::string notice;
   /// Where world point `p` (mm) was drawn last frame, in screen pixels.
   ImVec2 WorldToScreen(sim::Vec2 p) const { return ToScreen(p); }
   /// True once the view has been drawn.

@@ -37,9 +37,13 @@ std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& f
 
 bool MakeRunFolder(std::string_view command, const std::string& dir) {
   std::string error;
-  if (MakeDirectories(dir + "/snapshots", &error)) return true;
-  PrintError(command, error);
-  return false;
+  if (!MakeDirectories(dir + "/snapshots", &error)) {
+    PrintError(command, error);
+    return false;
+  }
+  RemoveTemporaryFiles(dir);  // a run killed while writing its first file
+  RemoveTemporaryFiles(dir + "/snapshots");
+  return true;
 }
 
 bool WriteExperimentFile(std::string_view command, const exp::Run& run, const std::string& dir) {

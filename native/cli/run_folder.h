@@ -31,7 +31,8 @@ bool WriteJsonFile(std::string_view command, const std::string& path, const base
 std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& file,
                                   const std::vector<std::string>& settings);
 
-/// Creates `dir` and `dir/snapshots`; false after reporting the error.
+/// Creates `dir` and `dir/snapshots` (removing temporaries a killed first write left); false
+/// after reporting the error.
 bool MakeRunFolder(std::string_view command, const std::string& dir);
 
 /// Writes experiment.json, the resolved experiment; false after reporting the error.

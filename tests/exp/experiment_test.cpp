@@ -128,6 +128,15 @@ TEST_CASE("bad experiment files give located errors", "[exp]") {
   // 2^32 + 5 would read as 5 through get<int>().
   CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "cases": [{"s": [4294967301, 0, 0, 0, 0, 0, 0, 0]}]}})") ==
         "exp/e.json: /task/cases/0/s: expected 8 integers in 0..1023");
+  // Counts that drive work are bounded: standard cases and test worlds.
+  std::string cases, worlds;
+  for (int i = 0; i <= kMaxStandardCases; ++i) cases += std::string(i ? "," : "") + R"({"s": [0,0,0,0,0,0,0,0]})";
+  for (int i = 0; i <= kMaxTestWorlds; ++i) worlds += std::string(i ? "," : "") + R"("w.json")";
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "cases": [)" + cases + "]}}") ==
+        "exp/e.json: /task/cases: expected an array of 1 to 64 {\"s\": [8 values], \"l\": [8 values]}");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "test_worlds": [)" + worlds +
+                   R"(], "task": {"fitness": "t.fit"}})") ==
+        "exp/e.json: /test_worlds: expected an array of at most 16 worlds");
   CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "params": {"alpha": 1e400}}})") ==
         "exp/e.json:1:93: number overflow parsing '1e400'");
   // An error inside a referenced world file names that file.

@@ -441,6 +441,27 @@ TEST_CASE("ARL text reuses identical bodies and renames clashing ids", "[gp][arl
                             "(m1 (F1 s3))\n(m2 (F0 s4 5))\n");
 }
 
+TEST_CASE("ARL program text whose functions nest into too much work is refused", "[gp][arl]") {
+  // ARL bounds a function by its body with every call expanded (max_depth, max_size), so work
+  // cannot double level after level as it could with free nesting.
+  ArlParams p;
+  p.maxFunctions = 64;
+  ArlMethod m(p);
+  base::Rng rng(13);
+  m.Initialize(rng, 1);
+  const std::string before = m.ProgramText(0);
+  std::string text = "(defun F0 (ARG0) (Add ARG0 1))\n";  // each function calls the one before twice
+  for (int k = 1; k < 40; ++k)
+    text += "(defun F" + std::to_string(k) + " (ARG0) (Add (F" + std::to_string(k - 1) + " ARG0) (F" +
+            std::to_string(k - 1) + " (Sub ARG0 1))))\n";
+  text += "(m1 (F39 s0))\n(m2 s1)\n";
+  const std::string error = TextError(&m, text);
+  INFO(error);
+  CHECK(error.find("5:8: the body of F4 with every call expanded exceeds max_depth 8 or max_size 256") == 0);
+  CHECK(m.ProgramText(0) == before);
+  CHECK(m.Functions().empty());  // nothing of the refused text was kept
+}
+
 TEST_CASE("bad ARL program text is rejected with located errors", "[gp][arl]") {
   ArlParams p;
   p.maxFunctions = 1;

@@ -82,6 +82,26 @@ bool SameBehaviour(const MaProgram& a, const MaProgram& b, base::Rng& rng) {
 
 // [SECTION] Compression and expansion -------------------------------------------------------------
 
+TEST_CASE("program texts are bounded: definitions and the work of nested modules", "[gp][ma]") {
+  // Each module calls the one before twice: the work doubles with every level.
+  auto chain = [](int levels) {
+    std::string text = "(defun MOD0 (ARG0) (Add ARG0 1))\n";
+    for (int k = 1; k < levels; ++k)
+      text += "(defun MOD" + std::to_string(k) + " (ARG0) (Add (MOD" + std::to_string(k - 1) + " ARG0) (MOD" +
+              std::to_string(k - 1) + " ARG0)))\n";
+    return text + "(m1 (MOD" + std::to_string(levels - 1) + " s0))\n(m2 s1)\n";
+  };
+  MaParams params;
+  params.maxModules = kMaxModulesLimit;
+  Parse(chain(20), params);  // about 2^21 node evaluations: within the limit
+  const std::string tooMuch = ParseError(chain(40), params);
+  CHECK(tooMuch.find("1:1: one run of the program evaluates 3.3e+12 nodes (its EC), more than the limit of 16777216") == 0);
+  std::string many;
+  for (int k = 0; k <= kMaxDefinitions; ++k) many += "(defun F" + std::to_string(k) + " () (Add s0 1))\n";
+  CHECK(ParseError(many + "(m1 s0)\n(m2 s1)\n", params) ==
+        "257:1: more than 256 function definitions (the limit of a program text)");
+}
+
 TEST_CASE("compression cuts at the depth and expansion gives the subtree back", "[gp][ma]") {
   const std::string original = "(m1 (Add (Mul s0 (Sub s1 2)) (Div l0 3)))\n(m2 (SHL s2 (XOR s3 (OR l1 l2))))\n";
   MaProgram p = Parse(original);

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "core/base/diagnostic.h"
+#include "core/base/json.h"
+#include "core/sim/world.h"
 #include "core/sim/world_file.h"
 #include "tests/sim/sim_test_util.h"
 
@@ -182,4 +184,61 @@ TEST_CASE("bad classic worlds give located errors", "[sim][files]") {
   }
   CHECK(ds.back().line == 412);
   CHECK(ds.back().column == 1);
+}
+
+TEST_CASE("imported classic worlds are always worlds kgp accepts", "[sim][files]") {
+  std::string good = ReadText(SourcePath("tests/sim/fixtures/classic_a.world"));
+  WorldDef def;
+  base::Diagnostics ds;
+  for (const char* record : {"0,-5,100,0,0\n", "0,100,1000.5,0,0\n", "1,1e300,5,0,0\n"}) {
+    INFO(record);
+    CHECK_FALSE(ParseClassicWorld(good + record, &def, &ds));
+    CHECK(ds.back().message.find("lies outside the 1000 x 1000 arena") != std::string::npos);
+    CHECK(ds.back().column == 3);  // at the x field
+  }
+  // A huge or negative angle is a rotation like any other.
+  REQUIRE(ParseClassicWorld(good + "0,100,100,1e300,0\n0,100,100,-450,0\n0,100,100,3690,0\n", &def, &ds));
+  const std::size_t n = def.objects.size();
+  CHECK(def.objects[n - 2].angle == 90);   // -(-450) = 450 = 90
+  CHECK(def.objects[n - 1].angle == -90);  // -3690 = -90
+  for (const ObjectDef& o : def.objects) {
+    CHECK(o.angle >= -180);
+    CHECK(o.angle < 180);
+  }
+  WorldDef back;
+  REQUIRE(ParseWorld(SerializeWorld(def), &back, &ds));
+  // More objects than a world holds.
+  std::string many = good;
+  for (int i = 0; i <= kMaxObjects; ++i) many += "2,500,500,0,0\n";
+  CHECK_FALSE(ParseClassicWorld(many, &def, &ds));
+  CHECK(ds.back().message == std::to_string(kMaxObjects + 5) + " objects: a world holds at most 1024");
+}
+
+TEST_CASE("worlds hold at most kMaxRobots robots and kMaxObjects objects", "[sim][files]") {
+  auto world = [](int robots, int objects) {
+    base::Json j = {{"kgp", "world/1"}, {"size", {1000, 1000}}, {"robots", base::Json::array()},
+                    {"objects", base::Json::array()}};
+    for (int i = 0; i < robots; ++i) j["robots"].push_back({{"pos", {500, 500}}});
+    for (int i = 0; i < objects; ++i) j["objects"].push_back({{"type", "cork"}, {"pos", {100, 100}}});
+    return base::DumpJson(j);
+  };
+  WorldDef def;
+  base::Diagnostics ds;
+  REQUIRE(ParseWorld(world(kMaxRobots, kMaxObjects), &def, &ds));
+  CHECK_FALSE(ParseWorld(world(kMaxRobots + 1, 0), &def, &ds));
+  CHECK(ds.back().path == "/robots");
+  CHECK(ds.back().message == "101 robots: a world holds at most 100");
+  CHECK_FALSE(ParseWorld(world(1, kMaxObjects + 1), &def, &ds));
+  CHECK(ds.back().path == "/objects");
+  CHECK(ds.back().message == "1025 objects: a world holds at most 1024");
+  // Edits are held to the same limits.
+  ParseWorld(world(kMaxRobots, kMaxObjects), &def, &ds);
+  World full(def, 1);
+  ObjectDef cork;
+  cork.type = ObjectType::kCork;
+  cork.pos = {200, 200};
+  CHECK(full.FindObject(full.AddObject(cork)) == nullptr);
+  CHECK(full.FindRobot(full.AddRobot(RobotDef{})) == nullptr);
+  CHECK(full.Objects().size() == static_cast<std::size_t>(kMaxObjects));
+  CHECK(full.RobotCount() == static_cast<std::size_t>(kMaxRobots));
 }
