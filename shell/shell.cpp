@@ -3,7 +3,9 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
@@ -19,26 +21,28 @@
 namespace kgp::shell {
 
 bool ReadTextFile(const std::string& path, std::string* text, std::string* error) {
+  errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
-    *error = "cannot open '" + path + "'";
+    *error = "cannot open '" + path + "': " + std::strerror(errno);
     return false;
   }
   text->clear();
   char buf[65536];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text->append(buf, n);
+  const int failure = std::ferror(f) ? (errno != 0 ? errno : EIO) : 0;
   std::fclose(f);
-  return true;
+  if (failure != 0) *error = "cannot read '" + path + "': " + std::strerror(failure);
+  return failure == 0;
 }
 
 bool WriteTextFile(const std::string& path, const std::string& text, std::string* error) {
+  errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
-    if (f) std::fclose(f);
-    *error = "cannot write '" + path + "'";
-    return false;
-  }
-  return std::fclose(f) == 0;
+  bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (f && std::fclose(f) != 0) ok = false;
+  if (!ok) *error = "cannot write '" + path + "': " + std::strerror(errno != 0 ? errno : EIO);
+  return ok;
 }
 
 std::vector<viewer::Preset> LoadPresets(const std::string& folder) {

@@ -42,6 +42,17 @@ bool HasErrorsSince(const Diagnostics& diagnostics, std::size_t first) {
   return false;
 }
 
+std::string SourceExcerpt(std::string_view source, int line, int column) {
+  if (line <= 0 || source.empty()) return "";
+  std::string_view text = SourceLine(source, line);
+  std::string out = "\n  ";
+  out += text;
+  out += "\n  ";
+  for (int c = 1; c < column && c <= static_cast<int>(text.size()); ++c) out += text[c - 1] == '\t' ? '\t' : ' ';
+  out += '^';
+  return out;
+}
+
 std::string FormatDiagnostic(std::string_view file, const Diagnostic& d, std::string_view source) {
   std::string out(d.file.empty() ? file : std::string_view(d.file));
   if (d.line > 0) {
@@ -52,15 +63,7 @@ std::string FormatDiagnostic(std::string_view file, const Diagnostic& d, std::st
   if (d.severity == Severity::kWarning) out += "warning: ";
   if (!d.path.empty()) out += d.path + ": ";
   out += d.message;
-  if (d.line > 0 && !source.empty()) {
-    std::string_view text = SourceLine(source, d.line);
-    out += "\n  ";
-    out += text;
-    out += "\n  ";
-    for (int c = 1; c < d.column && c <= static_cast<int>(text.size()); ++c)
-      out += text[c - 1] == '\t' ? '\t' : ' ';
-    out += '^';
-  }
+  if (d.file.empty()) out += SourceExcerpt(source, d.line, d.column);
   return out;
 }
 
@@ -71,6 +74,16 @@ std::string FormatDiagnostics(std::string_view file, const Diagnostics& ds, std:
     out += '\n';
   }
   return out;
+}
+
+void AddressTextErrors(const Diagnostics& textErrors, const std::string& path, Diagnostics* errors) {
+  for (Diagnostic d : textErrors) {
+    if (d.line > 0)
+      d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
+    d.line = d.column = 0;
+    d.path = path;
+    errors->push_back(std::move(d));
+  }
 }
 
 void LineColumnAt(std::string_view text, std::size_t offset, int* line, int* column) {

@@ -36,11 +36,21 @@ bool HasErrors(const Diagnostics& diagnostics);
 /// True if any diagnostic from index `first` on is an error (what one step of a load added).
 bool HasErrorsSince(const Diagnostics& diagnostics, std::size_t first);
 
-/// One diagnostic as "file:line:col: message" or "file: /path: message". With `source`
-/// given and a line known, the offending line and a caret under the column follow.
+/// One diagnostic as "file:line:col: message" or "file: /path: message". With `source` (the
+/// text of `file`) given and a line known, the offending line and a caret under the column
+/// follow; a diagnostic about another file (Diagnostic::file set) gets no excerpt.
 std::string FormatDiagnostic(std::string_view file, const Diagnostic& d, std::string_view source = {});
 /// All of them, one per line (each possibly followed by its source excerpt).
 std::string FormatDiagnostics(std::string_view file, const Diagnostics& ds, std::string_view source = {});
+/// Line `line` of `source` and a caret under `column`, as FormatDiagnostic shows them
+/// ("\n  b = alpah\n      ^"); empty when `line` is 0 or `source` is empty.
+std::string SourceExcerpt(std::string_view source, int line, int column);
+
+/// Appends the diagnostics of a text held by the JSON string at `path` (a program text, an
+/// inline fitness script) to *errors, re-addressed to that path with their line and column
+/// moved into the message ("/task/source: line 2, column 5: ..."): the position is inside the
+/// string, not the JSON file.
+void AddressTextErrors(const Diagnostics& textErrors, const std::string& path, Diagnostics* errors);
 
 /// Line and column (1-based) of byte `offset` in `text`.
 void LineColumnAt(std::string_view text, std::size_t offset, int* line, int* column);

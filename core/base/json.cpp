@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
 #include <vector>
+
+#include "core/base/number_text.h"
+#include "core/base/utf8.h"
 
 namespace kgp::base {
 namespace {
@@ -30,10 +35,16 @@ std::size_t FindTooDeep(std::string_view text) {
 
 // nlohmann's messages read "[json.exception.parse_error.101] parse error at line 1, column 5:
 // syntax error while parsing value - invalid literal; last read: 'tru'"; keep what follows the
-// position, since we print our own. A number too large for a double has no position:
-// "[json.exception.out_of_range.406] number overflow parsing '1e400'"; keep what follows the tag.
+// position, since we print our own. A number too large for a double ("[json.exception.
+// out_of_range.406] number overflow parsing '1e400'") gets a message of ours.
 std::string CleanParseMessage(const std::string& what) {
-  std::size_t colon = what.find(": "), tag = what.find("] ");
+  const std::string_view overflow = "number overflow parsing '";
+  std::size_t colon = what.find(": "), tag = what.find("] "), number = what.find(overflow);
+  if (number != std::string::npos) {
+    std::string lexeme = what.substr(number + overflow.size());
+    if (!lexeme.empty() && lexeme.back() == '\'') lexeme.pop_back();
+    return "invalid JSON: number " + lexeme + " is too large (the largest magnitude is about 1.8e308)";
+  }
   std::string msg = colon != std::string::npos ? what.substr(colon + 2)
                                                : (tag != std::string::npos ? what.substr(tag + 2) : what);
   const std::string_view prefix = "syntax error while parsing ";
@@ -55,9 +66,54 @@ std::size_t TokenStart(std::string_view text, std::size_t offset) {
   return offset;
 }
 
+// An input iterator over the text that remembers the last byte the parser read: nlohmann's
+// SAX callbacks get no position, and a repeated key must be located.
+class TrackingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  TrackingIterator(const char* at, const char** lastRead) : at_(at), lastRead_(lastRead) {}
+  reference operator*() const {
+    *lastRead_ = at_;
+    return *at_;
+  }
+  TrackingIterator& operator++() {
+    ++at_;
+    return *this;
+  }
+  TrackingIterator operator++(int) {
+    TrackingIterator before = *this;
+    ++at_;
+    return before;
+  }
+  bool operator==(const TrackingIterator& other) const { return at_ == other.at_; }
+  bool operator!=(const TrackingIterator& other) const { return at_ != other.at_; }
+
+ private:
+  const char* at_;
+  const char** lastRead_;
+};
+
+// Offset of the quote that opens the string whose closing quote is at `close`.
+std::size_t OpeningQuote(std::string_view text, std::size_t close) {
+  for (std::size_t i = close; i-- > 0;) {
+    if (text[i] != '"') continue;
+    std::size_t backslashes = 0;
+    while (backslashes < i && text[i - 1 - backslashes] == '\\') ++backslashes;
+    if (backslashes % 2 == 0) return i;
+  }
+  return 0;
+}
+
+// Builds the document with nlohmann's DOM builder, rejecting a key repeated in one object
+// (nlohmann would keep the last silently).
 class SaxBuilder {
  public:
-  explicit SaxBuilder(Json* root) : dom_(*root, false) {}
+  SaxBuilder(Json* root, std::string_view text) : dom_(*root, false), text_(text), lastRead_(text.data()) {}
   bool null() { return dom_.null(); }
   bool boolean(bool v) { return dom_.boolean(v); }
   bool number_integer(Json::number_integer_t v) { return dom_.number_integer(v); }
@@ -65,17 +121,26 @@ class SaxBuilder {
   bool number_float(Json::number_float_t v, const Json::string_t& s) { return dom_.number_float(v, s); }
   bool string(Json::string_t& v) { return dom_.string(v); }
   bool binary(Json::binary_t& v) { return dom_.binary(v); }
-  bool start_object(std::size_t n) { return dom_.start_object(n); }
-  bool key(Json::string_t& v) { return dom_.key(v); }
-  bool end_object() { return dom_.end_object(); }
+  bool start_object(std::size_t n) {
+    keys_.emplace_back();
+    return dom_.start_object(n);
+  }
+  bool key(Json::string_t& v);
+  bool end_object() {
+    keys_.pop_back();
+    return dom_.end_object();
+  }
   bool start_array(std::size_t n) { return dom_.start_array(n); }
   bool end_array() { return dom_.end_array(); }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
     failed = true;
-    errorOffset = position > 0 ? position - 1 : 0;  // the last character read
+    errorOffset = TokenStart(text_, position > 0 ? position - 1 : 0);  // the last character read
     message = CleanParseMessage(ex.what());
     return false;
   }
+
+  TrackingIterator Begin() { return TrackingIterator(text_.data(), &lastRead_); }
+  TrackingIterator End() { return TrackingIterator(text_.data() + text_.size(), &lastRead_); }
 
   bool failed = false;
   std::size_t errorOffset = 0;
@@ -83,13 +148,36 @@ class SaxBuilder {
 
  private:
   nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  std::string_view text_;
+  const char* lastRead_;
+  std::vector<std::map<std::string, std::size_t>> keys_;  // per open object: key -> offset
 };
+
+// Called just after the key's closing quote was read.
+bool SaxBuilder::key(Json::string_t& v) {
+  const std::size_t at = OpeningQuote(text_, static_cast<std::size_t>(lastRead_ - text_.data()));
+  auto [first, fresh] = keys_.back().emplace(v, at);
+  if (fresh) return dom_.key(v);
+  int line = 0, column = 0;
+  LineColumnAt(text_, first->second, &line, &column);
+  failed = true;
+  errorOffset = at;
+  message = "key '" + v + "' appears twice in this object (first at line " + std::to_string(line) + ", column " +
+            std::to_string(column) + ")";
+  return false;
+}
 
 }  // namespace
 
 bool ParseJson(std::string_view text, Json* out, Diagnostics* errors) {
   Diagnostic d;
-  std::size_t deep = FindTooDeep(text);
+  std::size_t deep = FindTooDeep(text), notUtf8 = FindNonUtf8(text);
+  if (notUtf8 != std::string_view::npos) {
+    LineColumnAt(text, notUtf8, &d.line, &d.column);
+    d.message = "invalid JSON: " + NonUtf8Byte(static_cast<unsigned char>(text[notUtf8]));
+    errors->push_back(d);
+    return false;
+  }
   if (deep != std::string_view::npos) {
     LineColumnAt(text, deep, &d.line, &d.column);
     d.message = "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels";
@@ -97,10 +185,10 @@ bool ParseJson(std::string_view text, Json* out, Diagnostics* errors) {
     return false;
   }
   Json result;
-  SaxBuilder sax(&result);
-  bool ok = Json::sax_parse(text.begin(), text.end(), &sax, nlohmann::detail::input_format_t::json, true);
+  SaxBuilder sax(&result, text);
+  bool ok = Json::sax_parse(sax.Begin(), sax.End(), &sax, nlohmann::detail::input_format_t::json, true);
   if (!ok || sax.failed) {
-    LineColumnAt(text, TokenStart(text, sax.errorOffset), &d.line, &d.column);
+    LineColumnAt(text, sax.errorOffset, &d.line, &d.column);
     d.message = sax.failed ? sax.message : "invalid JSON";
     errors->push_back(d);
     return false;
@@ -109,7 +197,9 @@ bool ParseJson(std::string_view text, Json* out, Diagnostics* errors) {
   return true;
 }
 
-std::string DumpJson(const Json& value) { return value.dump(2) + "\n"; }
+std::string DumpJson(const Json& value) { return value.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; }
+
+std::string DumpJsonLine(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string JoinPath(std::string_view parent, std::string_view key) {
   std::string out(parent);
@@ -175,10 +265,7 @@ void ObjectReader::Error(std::string_view key, std::string message) {
 
 namespace {
 
-std::string Num(double v) {
-  Json j = v;
-  return j.dump();
-}
+std::string Num(double v) { return FormatNumber(v); }
 
 // "a string", or "an array of 2" for arrays (whose length is usually the point).
 std::string Described(const Json& value) {
@@ -200,19 +287,35 @@ bool NumberItem(const Json& v, const std::string& path, double min, double max, 
   return true;
 }
 
+// Why `v`, which is not an integer in `range` ("[4, 100000]"), was rejected. `fits`: `v` is a
+// whole number in the range written as a decimal (100.0 or 1e2).
+std::string IntegerMismatch(const Json& v, std::string_view expected, const std::string& range, bool fits) {
+  if (!v.is_number()) return "expected " + std::string(expected) + ", found " + std::string(JsonTypeName(v));
+  const double x = v.get<double>();
+  const bool whole = !v.is_number_float() || (std::isfinite(x) && x == std::floor(x));
+  if (!whole) return "expected " + std::string(expected) + ", found a fraction";
+  // Past 2^53 the shortest digits of a double ("18446744073709552000" for 2^64) would look
+  // like another integer: such values are shown with an exponent (1.8446744073709552e+19).
+  const std::string text = v.is_number_float() && std::fabs(x) < 0x1p53 ? Num(x) : DumpJsonLine(v);
+  if (fits) return "expected " + std::string(expected) + ", found " + text + " written with a decimal point or exponent";
+  return "value " + text + " is out of range " + range;
+}
+
+// A whole number written as a decimal that lies in [min, max].
+bool WholeIn(const Json& v, std::int64_t min, std::int64_t max) {
+  if (!v.is_number_float()) return false;
+  const double x = v.get<double>();
+  if (!(x >= -0x1p63 && x < 0x1p63) || x != std::floor(x)) return false;
+  const auto i = static_cast<std::int64_t>(x);
+  return i >= min && i <= max;
+}
+
 bool IntegerItem(const Json& v, const std::string& path, std::int64_t min, std::int64_t max, std::int64_t* out,
                  Diagnostics* errors) {
-  if (!v.is_number_integer()) {
-    errors->push_back(PathError(path, "expected an integer, found " +
-                                          std::string(v.is_number() ? "a fraction" : JsonTypeName(v))));
-    return false;
-  }
-  if (!IntegerIn(v, min, max, out)) {
-    errors->push_back(PathError(path, "value " + v.dump() + " is out of range [" + std::to_string(min) + ", " +
-                                          std::to_string(max) + "]"));
-    return false;
-  }
-  return true;
+  if (IntegerIn(v, min, max, out)) return true;
+  const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  errors->push_back(PathError(path, IntegerMismatch(v, "an integer", range, WholeIn(v, min, max))));
+  return false;
 }
 
 // The array `value` of exactly `count` elements, each read by item(element, path, &slot)
@@ -334,8 +437,9 @@ bool ObjectReader::UInt64(std::string_view key, std::uint64_t* out) {
     *out = v->get<std::uint64_t>();
     return true;
   }
-  Error(key, "expected a non-negative integer, found " +
-                 std::string(v->is_number() ? "a negative or fractional number" : JsonTypeName(*v)));
+  const bool fits = v->is_number_float() && v->get<double>() >= 0 && v->get<double>() < 0x1p64 &&
+                    v->get<double>() == std::floor(v->get<double>());
+  Error(key, IntegerMismatch(*v, "a non-negative integer", "[0, 18446744073709551615]", fits));
   return false;
 }
 
@@ -366,7 +470,7 @@ bool ObjectReader::Pair(std::string_view key, double* x, double* y) {
   if (!v) return true;
   if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number() ||
       !std::isfinite((*v)[0].get<double>()) || !std::isfinite((*v)[1].get<double>())) {
-    Error(key, "expected an array of two numbers, found " + (v->is_array() ? v->dump() : std::string(JsonTypeName(*v))));
+    Error(key, "expected an array of two numbers, found " + (v->is_array() ? DumpJsonLine(*v) : std::string(JsonTypeName(*v))));
     return false;
   }
   *x = (*v)[0].get<double>();

@@ -1,8 +1,11 @@
 // JSON input and output shared by every file format (world/1, experiment/1, controller/1).
 //
 // Parsing never throws: errors come back as Diagnostics with line and column. Nesting deeper
-// than kMaxJsonDepth is rejected before nlohmann's parser sees the text (its dump, copy and ==
-// recurse and would overflow the stack on very deep documents). ObjectReader reads one object's
+// than kMaxJsonDepth and bytes that are not UTF-8 are rejected before nlohmann's parser sees
+// the text (its dump, copy and == recurse and would overflow the stack on very deep
+// documents), and so is a key repeated in one object (nlohmann would keep the last silently).
+// Serialising never throws either: a string that is not UTF-8 (built in code, never read from
+// a file) is written with U+FFFD in place of its bad bytes. ObjectReader reads one object's
 // fields with range checks, reports each problem with its JSON path, and flags unknown keys
 // (errors for files, warnings for share links), so typos never pass silently. Nothing here
 // throws: every typed read checks the JSON type and range first, and integers never wrap.
@@ -29,11 +32,14 @@ inline constexpr int kMaxJsonDepth = 64;
 /// counters saved in snapshots are read back in [0, kMaxExactInteger].
 inline constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
 
-/// Parses `text`; on failure returns false and appends one located error to `errors`.
+/// Parses `text`; on failure returns false and appends one located error to `errors` (a
+/// repeated key: at its second occurrence).
 bool ParseJson(std::string_view text, Json* out, Diagnostics* errors);
 
 /// Serialises with 2-space indentation and a final newline (the files' canonical layout).
 std::string DumpJson(const Json& value);
+/// Serialises on one line without spaces (what --json options print).
+std::string DumpJsonLine(const Json& value);
 
 /// "/a/b" + "c" -> "/a/b/c" (JSON pointer escaping of ~ and /).
 std::string JoinPath(std::string_view parent, std::string_view key);

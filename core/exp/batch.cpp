@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 
 #include "core/base/rng.h"
+#include "core/base/utf8.h"
 #include "core/exp/experiment.h"
 #include "core/gp/registry.h"
 
@@ -129,6 +131,7 @@ bool ParseStudyPlan(std::string_view text, const std::string& file, StudyPlan* o
     r.Int("seeds", &plan.seeds, 1, kMaxSeeds);
     r.UInt64("seed", &plan.seed);
     StringList(r, "settings", &plan.settings);
+    plan.ownSettings = plan.settings.size();
   }
   if (base::HasErrorsSince(*errors, first)) return false;
   if (!plan.tasks.empty() && !doc.contains("methods")) plan.methods = gp::MethodNames();  // all five by default
@@ -150,9 +153,11 @@ bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors) {
     if (!IsPlainName(plan.tasks[i]))
       fail(base::JoinPath("/tasks", i), "task '" + plan.tasks[i] + "' must be letters, digits, '_', '-' or '.'");
   if (plan.seeds < 1 || plan.seeds > kMaxSeeds) fail("/seeds", "expected an integer in [1, 100000]");
-  for (std::size_t i = 0; i < plan.settings.size(); ++i)
-    if (plan.settings[i].find('=') == std::string::npos)
-      fail(base::JoinPath("/settings", i), "expected key.path=value, found '" + plan.settings[i] + "'");
+  for (std::size_t i = 0; i < plan.settings.size(); ++i) {
+    std::string problem;
+    if (!CheckSetting(plan.settings[i], &problem))
+      fail(base::JoinPath("/settings", i), problem + ", found '" + base::EscapeNonUtf8(plan.settings[i]) + "'");
+  }
   if (base::HasErrorsSince(*errors, first)) return false;
   std::vector<Cell> cells = Cells(plan);
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -169,6 +174,33 @@ bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors) {
   return !base::HasErrorsSince(*errors, first);
 }
 
+namespace {
+
+// The index of the last of `settings` that wrote the value at JSON path `path` or one of its
+// parents; -1 if none did.
+int SettingWriting(const std::vector<std::string>& settings, const std::string& path) {
+  for (std::size_t i = settings.size(); i-- > 0;) {
+    const std::string written = SettingPath(settings[i]);
+    if (!written.empty() && (path == written || path.compare(0, written.size() + 1, written + "/") == 0))
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace
+
+void AddressSettingErrors(const StudyPlan& plan, const BatchRun& run, base::Diagnostics* diagnostics) {
+  if (plan.file.empty()) return;
+  for (base::Diagnostic& d : *diagnostics) {
+    if (!d.file.empty() || d.path.empty()) continue;
+    const int i = SettingWriting(run.settings, d.path);
+    if (i < 0 || static_cast<std::size_t>(i) >= plan.ownSettings) continue;
+    if (d.path != SettingPath(run.settings[static_cast<std::size_t>(i)])) d.message = d.path + ": " + d.message;
+    d.path = base::JoinPath("/settings", static_cast<std::size_t>(i));
+    d.file = plan.file;
+  }
+}
+
 std::uint64_t RunSeed(std::uint64_t baseSeed, std::string_view seedGroup, int seedIndex) {
   std::string purpose = "batch/" + std::string(seedGroup) + "/seed-" + std::to_string(seedIndex);
   return base::DeriveSeed(baseSeed, purpose) & kSeedMask;
@@ -183,6 +215,7 @@ std::vector<BatchRun> ExpandPlan(const StudyPlan& plan) {
       r.key = cell.key;
       r.folder = cell.key + "/seed-" + std::to_string(k);
       r.experimentFile = cell.file;
+      r.planPath = cell.path;
       r.method = cell.method;
       r.seedGroup = cell.group;
       r.seedIndex = k;
@@ -296,41 +329,79 @@ base::Json BatchJson(const StudyPlan& plan, const std::vector<BatchRun>& runs, c
     list.push_back({{"index", r.index},
                     {"key", r.key},
                     {"folder", r.folder},
-                    {"experiment", r.experimentFile},
+                    {"experiment", base::EscapeNonUtf8(r.experimentFile)},  // shown only
                     {"method", r.method},
                     {"seed_index", r.seedIndex},
                     {"seed", r.seed},
                     {"generations", i < generations.size() ? generations[i] : 0}});
   }
-  return {{"kgp", kBatchKind}, {"name", plan.name}, {"seeds", plan.seeds}, {"settings", plan.settings}, {"runs", list}};
+  return {{"kgp", kBatchKind},
+          {"name", base::EscapeNonUtf8(plan.name)},
+          {"seeds", plan.seeds},
+          {"settings", plan.settings},
+          {"runs", list}};
 }
+
+namespace {
+
+// A run folder as batch.json lists it: a relative path inside the batch folder.
+bool IsRunFolder(const std::string& folder) {
+  if (folder.empty() || folder[0] == '/') return false;
+  for (std::size_t start = 0; start <= folder.size();) {
+    std::size_t slash = std::min(folder.find('/', start), folder.size());
+    std::string_view part(folder.data() + start, slash - start);
+    if (part.empty() || part == "." || part == "..") return false;
+    start = slash + 1;
+  }
+  return true;
+}
+
+// One entry of batch.json's runs at position `i`: every key's type (all but folder optional).
+bool ReadBatchEntry(const base::Json& j, std::size_t i, BatchEntry* out, base::Diagnostics* errors) {
+  const std::size_t first = errors->size();
+  base::ObjectReader e(j, base::JoinPath("/runs", i), errors, base::UnknownKeys::kWarning);
+  if (!e.Ok()) return false;
+  std::string text;
+  int index = static_cast<int>(i), number = 0;
+  std::uint64_t seed = 0;
+  if (e.Int("index", &index, 0, std::numeric_limits<int>::max()) && index != static_cast<int>(i))
+    e.Error("index", "expected " + std::to_string(i) + " (runs are listed in index order), found " + std::to_string(index));
+  e.String("key", &text);
+  e.String("experiment", &text);
+  e.String("method", &text);
+  e.Int("seed_index", &number, 0, kMaxSeeds - 1);
+  e.UInt64("seed", &seed);
+  if (e.Require("folder") && e.String("folder", &out->folder) && !IsRunFolder(out->folder))
+    e.Error("folder", "expected a folder inside the batch folder (a relative path without '.' or '..'), found '" +
+                          out->folder + "'");
+  e.Int("generations", &out->generations, 1, 100000000);
+  out->index = static_cast<int>(i);
+  return !base::HasErrorsSince(*errors, first);
+}
+
+}  // namespace
 
 bool ParseBatchJson(const base::Json& doc, std::vector<BatchEntry>* out, base::Diagnostics* errors) {
   std::size_t first = errors->size();
   base::ObjectReader r(doc, "", errors, base::UnknownKeys::kWarning);
-  std::string kind;
+  std::string kind, name;
   if (!r.Ok()) return false;
   if (!r.String("kgp", &kind) || kind != kBatchKind) {
     r.Error("kgp", "expected \"" + std::string(kBatchKind) + "\" (is this a kgp batch folder?)");
     return false;
   }
+  int seeds = 0;
+  std::vector<std::string> settings;
+  r.String("name", &name);
+  r.Int("seeds", &seeds, 1, kMaxSeeds);
+  StringList(r, "settings", &settings);
   const base::Json* runs = r.Get("runs");
   if (!runs || !runs->is_array()) {
     r.Error("runs", "expected an array of runs");
     return false;
   }
-  std::vector<BatchEntry> entries;
-  for (std::size_t i = 0; i < runs->size(); ++i) {
-    base::ObjectReader e((*runs)[i], base::JoinPath("/runs", i), errors, base::UnknownKeys::kWarning);
-    BatchEntry b;
-    b.index = static_cast<int>(i);
-    if (!e.Ok()) continue;
-    e.Require("folder");
-    e.String("folder", &b.folder);
-    e.Int("generations", &b.generations, 1, 100000000);
-    e.Finish();
-    entries.push_back(b);
-  }
+  std::vector<BatchEntry> entries(runs->size());
+  for (std::size_t i = 0; i < runs->size(); ++i) ReadBatchEntry((*runs)[i], i, &entries[i], errors);
   r.Finish();
   if (base::HasErrorsSince(*errors, first)) return false;
   *out = std::move(entries);

@@ -38,6 +38,7 @@ struct StudyPlan {
   int seeds = 10;                         ///< replicates per (experiment, method), 1 … 100000
   std::uint64_t seed = 1;                 ///< base of the per-run seeds (change it for a fresh set)
   std::vector<std::string> settings;      ///< `key.path=value` overrides applied to every run
+  std::size_t ownSettings = 0;            ///< how many of `settings` (the first) the plan file holds
 };
 
 /// One run of a batch.
@@ -46,6 +47,7 @@ struct BatchRun {
   std::string key;                ///< e.g. "obstacle_tree"; unique per (experiment, method)
   std::string folder;             ///< "<key>/seed-<k>", relative to the batch folder
   std::string experimentFile;     ///< the experiment file to load
+  std::string planPath;           ///< the plan entry it comes from ("/tasks/0"), for messages
   std::string method;             ///< method override ("" = the file's own method)
   std::string seedGroup;          ///< the task the seed is drawn for (shared by all methods)
   int seedIndex = 0;              ///< k, 0-based
@@ -64,6 +66,12 @@ bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors);
 /// The runs of a (valid) plan in canonical order: experiments (or tasks) in plan order, then
 /// methods in plan order, then seed indices 0 … seeds-1.
 std::vector<BatchRun> ExpandPlan(const StudyPlan& plan);
+
+/// Re-addresses the diagnostics of loading `run`'s experiment that one of the plan file's own
+/// settings caused (the error's JSON path at or below the path the last setting writing there
+/// wrote) to the plan: file plan.file, path "/settings/N", and the experiment's path in the
+/// message when it lies deeper than the setting's ("plan.json: /settings/1: unknown key 'a'").
+void AddressSettingErrors(const StudyPlan& plan, const BatchRun& run, base::Diagnostics* diagnostics);
 
 /// The seed of replicate `seedIndex` of `seedGroup` under a plan's base seed: a stable hash,
 /// below 2^53. Every method of a task gets the same seed for a given replicate (common random

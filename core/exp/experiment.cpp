@@ -1,5 +1,6 @@
 #include "core/exp/experiment.h"
 
+#include "core/base/utf8.h"
 #include "core/fitness/fitness.h"
 #include "core/sim/world_file.h"
 
@@ -146,20 +147,26 @@ void ReadMethod(const Json& m, ExperimentDef* def, Diagnostics* errors) {
   def->methodParams.erase("name");
 }
 
-// Sets root[a][b]...[z] = value for a dotted key, creating objects on the way.
-bool SetPath(Json* root, std::string_view key, Json value) {
+// Sets root[a][b]...[z] = value for a dotted key, creating objects on the way; false with
+// *blocker set to the JSON path of a value on the way that is not an object.
+bool SetPath(Json* root, std::string_view key, Json value, std::string* blocker) {
   Json* node = root;
+  std::string path;
   std::size_t start = 0;
   while (true) {
     std::size_t dot = key.find('.', start);
     std::string part(key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
-    if (part.empty() || !node->is_object()) return false;
+    if (!node->is_object()) {
+      *blocker = path;
+      return false;
+    }
     if (dot == std::string_view::npos) {
       (*node)[part] = std::move(value);
       return true;
     }
     if (node->find(part) == node->end()) (*node)[part] = Json::object();
     node = &(*node)[part];
+    path = base::JoinPath(path, part);
     start = dot + 1;
   }
 }
@@ -180,18 +187,48 @@ std::string JoinFilePath(const std::string& folder, const std::string& relative)
   return folder + "/" + relative;
 }
 
-bool ApplySetting(Json* root, std::string_view assignment, Diagnostics* errors) {
-  std::size_t eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    errors->push_back(base::PathError("", "--set expects key.path=value, found '" + std::string(assignment) + "'"));
+bool CheckSetting(std::string_view assignment, std::string* problem) {
+  const std::size_t eq = assignment.find('=');
+  const std::string_view key = assignment.substr(0, eq);
+  bool named = eq != std::string_view::npos && !key.empty() && key.front() != '.' && key.back() != '.' &&
+               key.find("..") == std::string_view::npos;
+  if (!named) {
+    *problem = "expected key.path=value";
     return false;
   }
+  const std::size_t bad = base::FindNonUtf8(assignment);
+  if (bad == std::string_view::npos) return true;
+  *problem = base::NonUtf8Byte(static_cast<unsigned char>(assignment[bad])) + " at column " + std::to_string(bad + 1);
+  return false;
+}
+
+std::string SettingPath(std::string_view assignment) {
+  std::string problem, path;
+  if (!CheckSetting(assignment, &problem)) return "";
+  std::string_view key = assignment.substr(0, assignment.find('='));
+  for (std::size_t start = 0;;) {
+    std::size_t dot = key.find('.', start);
+    path = base::JoinPath(path, key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (dot == std::string_view::npos) return path;
+    start = dot + 1;
+  }
+}
+
+bool ApplySetting(Json* root, std::string_view assignment, Diagnostics* errors) {
+  std::string problem, blocker;
+  if (!CheckSetting(assignment, &problem)) {
+    errors->push_back(base::PathError("", "setting '" + base::EscapeNonUtf8(assignment) + "': " + problem));
+    return false;
+  }
+  std::size_t eq = assignment.find('=');
   std::string_view key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   Json value;
   Diagnostics ignored;
   if (!base::ParseJson(text, &value, &ignored)) value = std::string(text);
-  if (!SetPath(root, key, std::move(value))) {
-    errors->push_back(base::PathError("", "--set " + std::string(key) + ": not a path through objects"));
+  if (!SetPath(root, key, std::move(value), &blocker)) {
+    errors->push_back(base::PathError(SettingPath(assignment), "cannot be set: " +
+                                                                  (blocker.empty() ? std::string("the document") : blocker) +
+                                                                  " is not an object"));
     return false;
   }
   return true;

@@ -56,8 +56,16 @@ struct ExperimentDef {
 /// in the dark.
 std::vector<exp::StandardCase> DefaultStandardCases();
 
+/// Checks the form of one `key.path=value` override: names joined by dots, '=', and UTF-8
+/// text throughout (it ends up in experiment.json). False with `problem` set otherwise
+/// ("expected key.path=value", "a byte that is not UTF-8 (0xE9) at column 9").
+bool CheckSetting(std::string_view assignment, std::string* problem);
+/// The JSON path an override writes ("evolution.population=50" -> "/evolution/population");
+/// "" if CheckSetting rejects it.
+std::string SettingPath(std::string_view assignment);
 /// Applies one `key.path=value` override to an experiment's JSON (before validation). The
-/// value is read as JSON when it parses (numbers, true/false, arrays), else as a string.
+/// value is read as JSON when it parses (numbers, true/false, arrays), else as a string. An
+/// error is at the setting's JSON path when a value on the way is not an object.
 bool ApplySetting(base::Json* root, std::string_view assignment, base::Diagnostics* errors);
 
 /// Parses and validates an experiment. `file` is its path (for resolving and messages);

@@ -184,6 +184,7 @@ struct Report {
   std::vector<std::string> notes;    ///< duplicates left out and the like
   int missingRuns = 0;
   int behaviourUnknownRuns = 0;
+  int behaviourUnclassifiedRuns = 0;  ///< of those, runs with a behaviour column but no classified row
 };
 
 /// Rating thresholds: ratio ≤ kExcellentRatio → excellent, ≥ kPoorRatio → poor, else average.

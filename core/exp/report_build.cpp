@@ -299,6 +299,7 @@ Report BuildReport(std::vector<ReportRun> runs, std::vector<ReportSource> source
   for (const ReportRun* r : kept) {
     bool known = BehaviourKnown(r->stats);
     if (!known) ++report.behaviourUnknownRuns;
+    if (!known && r->stats.hasBehaviour) ++report.behaviourUnclassifiedRuns;
     report.runs.push_back({r->folder, r->info.task, r->info.method, r->info.seed, static_cast<int>(r->stats.rows.size()), known});
     if (std::find(report.tasks.begin(), report.tasks.end(), r->info.task) == report.tasks.end())
       report.tasks.push_back(r->info.task);

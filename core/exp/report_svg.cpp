@@ -23,7 +23,9 @@ struct Axis {
 // numbers only when `integer` (generations).
 Axis NiceAxis(double lo, double hi, int target, bool integer = false) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) lo = 0, hi = 1;
-  if (hi <= lo) {
+  // A range within rounding of its values (entropy 1.2206072645530173 .. ...75) would give a
+  // step too small to advance a tick: pad it as an empty one.
+  if (hi - lo <= std::max(std::fabs(lo), std::fabs(hi)) * 1e-12) {
     double pad = lo == 0 ? 1 : std::fabs(lo) * 0.1;
     lo -= pad;
     hi += pad;

@@ -8,10 +8,9 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
   run->def_ = def;
   base::Diagnostics scriptErrors;
   if (!fitness::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
-    for (base::Diagnostic& d : scriptErrors) {
-      d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
-      errors->push_back(d);
-    }
+    for (base::Diagnostic& d : scriptErrors) d.file = def.task.fitnessFile;
+    if (def.task.fitnessFile.empty()) base::AddressTextErrors(scriptErrors, kTaskSourcePath, errors);  // inline
+    else errors->insert(errors->end(), scriptErrors.begin(), scriptErrors.end());
     return nullptr;
   }
   run->method_ = gp::CreateMethod(def.method, def.methodParams, "/method", errors);

@@ -31,9 +31,15 @@ namespace kgp::exp {
 
 inline constexpr const char* kSnapshotKind = "snapshot/1";
 
+/// Where an inline fitness script is in an experiment file: errors in it are reported at this
+/// JSON path with the script's own line and column in the message.
+inline constexpr const char* kTaskSourcePath = "/task/source";
+
 class Run {
  public:
-  /// Compiles the script, creates the method and the world; nullptr with located errors.
+  /// Compiles the script, creates the method and the world; nullptr with located errors. Errors
+  /// in the script name its file (Diagnostic::file, with line and column in it) or, for an
+  /// inline script, kTaskSourcePath ("/task/source: line 2, column 14: unknown name 'q'").
   static std::unique_ptr<Run> Create(const ExperimentDef& def, base::Diagnostics* errors);
 
   /// Starts with a random population (or call Resume instead).

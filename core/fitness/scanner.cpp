@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/base/utf8.h"
+
 namespace kgp::fitness {
 namespace {
 
@@ -56,11 +58,21 @@ class Scanner {
       } else if (c == ' ' || c == '\t' || c == '\r') {
         ++pos_;
       } else if (c == '#') {
-        while (!AtEnd() && Peek() != '\n') ++pos_;
+        SkipComment();
       } else {
         return;
       }
     }
+  }
+
+  // Comments may hold any text, but it must be UTF-8: the script is written into JSON files
+  // (a run's experiment.json), which cannot hold other bytes.
+  void SkipComment() {
+    std::size_t start = pos_;
+    while (!AtEnd() && Peek() != '\n') ++pos_;
+    std::size_t bad = base::FindNonUtf8(source_.substr(start, pos_ - start));
+    if (bad != std::string_view::npos)
+      ErrorAt(start + bad, base::NonUtf8Byte(static_cast<unsigned char>(source_[start + bad])) + " in a comment");
   }
 
   void Add(TokenKind kind, std::size_t start, double number = 0) {

@@ -194,7 +194,7 @@ bool ReadSavedFunction(const base::Json& item, const std::string& path, const Ar
       problem = BodyProblem(FunctionName(info.id), body, info.arity, set->functions, params);
   }
   if (!problem.empty()) errors->push_back(base::PathError(base::JoinPath(path, "body"), problem));
-  AddressTextErrors(textErrors, base::JoinPath(path, "body"), errors);
+  base::AddressTextErrors(textErrors, base::JoinPath(path, "body"), errors);
   if (base::HasErrorsSince(*errors, before)) return false;
   set->functions.push_back(std::move(body));
   set->info.push_back(info);

@@ -27,16 +27,6 @@ base::Json PopulationJson(std::string_view method, const std::vector<std::string
   return j;
 }
 
-void AddressTextErrors(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors) {
-  for (base::Diagnostic d : textErrors) {
-    if (d.line > 0)
-      d.message = "line " + std::to_string(d.line) + ", column " + std::to_string(d.column) + ": " + d.message;
-    d.line = d.column = 0;
-    d.path = path;
-    errors->push_back(std::move(d));
-  }
-}
-
 bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const ParseIndividual& parse,
                     base::Diagnostics* errors) {
   if (!reader->Ok()) return false;
@@ -62,7 +52,7 @@ bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const P
     } else if (parse(item.get<std::string>(), &textErrors)) {
       continue;
     }
-    AddressTextErrors(textErrors, base::JoinPath(path, i), errors);
+    base::AddressTextErrors(textErrors, base::JoinPath(path, i), errors);
     ok = false;
   }
   return ok;

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "core/exp/experiment.h"
@@ -121,27 +124,42 @@ int DefaultJobs() {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
-bool CheckBatchExperiments(const std::vector<exp::BatchRun>& runs, std::vector<int>* generations,
-                           std::vector<double>* costs) {
+namespace {
+
+// Prints why `run`'s experiment does not load. What the plan's own entries caused (a task's
+// missing file, a bad setting) is blamed on the plan, once however many experiments it breaks.
+void ReportBadExperiment(const exp::StudyPlan& plan, const exp::BatchRun& run, LoadedRun* loaded,
+                         std::set<std::string>* shown) {
+  if (!plan.file.empty() && !loaded->readError.empty()) {
+    base::Diagnostic d = base::PathError(run.planPath, loaded->readError);
+    d.file = plan.file;
+    loaded->diagnostics = {d};
+    loaded->readError.clear();
+  }
+  exp::AddressSettingErrors(plan, run, &loaded->diagnostics);
+  PrintLoadProblems("batch", run.experimentFile, *loaded, shown);
+}
+
+}  // namespace
+
+bool CheckBatchExperiments(const exp::StudyPlan& plan, const std::vector<exp::BatchRun>& runs,
+                           std::vector<int>* generations, std::vector<double>* costs) {
   std::map<std::string, std::pair<int, double>> checked;  // cell -> generations (-1: bad), cost
+  std::set<std::string> shown;
   generations->assign(runs.size(), 0);
   if (costs) costs->assign(runs.size(), 0.0);
   bool ok = true;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     auto [it, fresh] = checked.emplace(CellKey(runs[i]), std::make_pair(-1, 0.0));
     if (fresh) {
-      std::string text;
-      exp::ExperimentDef def;
-      base::Diagnostics ds;
-      if (!ReadInput("batch", runs[i].experimentFile, &text)) {
-      } else if (!exp::LoadExperiment(text, runs[i].experimentFile, ReadFileForCore, runs[i].settings, &def, &ds)) {
-        PrintDiagnostics(runs[i].experimentFile, ds, text);
-      } else if (!exp::Run::Create(def, &ds)) {
-        PrintDiagnostics(runs[i].experimentFile, ds, text);
-      } else {
+      LoadedRun loaded = LoadRunQuietly(runs[i].experimentFile, runs[i].settings);
+      if (loaded.run) {
+        const exp::ExperimentDef& def = loaded.def;
         const exp::EvolutionParams& e = def.evolution;
         it->second = {def.generations, static_cast<double>(def.generations) * (e.population / 2) * e.tournament *
                                            e.stepsPerEval};
+      } else {
+        ReportBadExperiment(plan, runs[i], &loaded, &shown);
       }
     }
     if (it->second.first < 0) ok = false;
@@ -152,8 +170,8 @@ bool CheckBatchExperiments(const std::vector<exp::BatchRun>& runs, std::vector<i
 }
 
 bool WriteBatchFile(const std::string& dir, const std::string& text, const std::string& tag) {
-  std::string path = dir + "/batch.json", existing, error;
-  if (ReadFile(path, &existing, &error) && existing == text) return true;
+  std::string path = dir + "/batch.json", existing, error, ignored;
+  if (ReadFile(path, &existing, &ignored) && existing == text) return true;
   if (!MakeDirectories(dir, &error)) {
     PrintError("batch", error);
     return false;
@@ -162,9 +180,10 @@ bool WriteBatchFile(const std::string& dir, const std::string& text, const std::
   // (they all write the same text).
   std::string tmp = path + ".tmp." + tag + "." + std::to_string(::getpid());
   if (!WriteFileAtomic(tmp, text, &error) || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    if (error.empty()) error = "cannot rename onto '" + path + "': " + std::strerror(errno);
     std::remove(tmp.c_str());
-    if (ReadFile(path, &existing, &error) && existing == text) return true;
-    PrintError("batch", "cannot write '" + path + "'");
+    if (ReadFile(path, &existing, &ignored) && existing == text) return true;
+    PrintError("batch", error);
     return false;
   }
   return true;

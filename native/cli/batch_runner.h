@@ -17,11 +17,12 @@ namespace kgp::cli {
 /// WebAssembly build).
 int DefaultJobs();
 
-/// Loads the experiment of every (experiment, method) of `runs` once, printing located
-/// diagnostics; fills each run's generation count and, if `costs` is given, an estimate of its
-/// work (control steps). False if any experiment is bad.
-bool CheckBatchExperiments(const std::vector<exp::BatchRun>& runs, std::vector<int>* generations,
-                           std::vector<double>* costs = nullptr);
+/// Loads the experiment of every (experiment, method) of `runs` (the expanded `plan`) once,
+/// printing located diagnostics (those the plan's own entries caused against the plan file);
+/// fills each run's generation count and, if `costs` is given, an estimate of its work (control
+/// steps). False if any experiment is bad.
+bool CheckBatchExperiments(const exp::StudyPlan& plan, const std::vector<exp::BatchRun>& runs,
+                           std::vector<int>* generations, std::vector<double>* costs = nullptr);
 
 /// Writes `dir`/batch.json unless it already holds exactly this text; false after reporting.
 bool WriteBatchFile(const std::string& dir, const std::string& text, const std::string& tag);

@@ -1,8 +1,10 @@
 // kgp bench study: the paper's study (assets/studies/paper.json) at a small seed and generation
 // count, run end to end (files included) with 1 and with 2 workers; reports runs per second,
 // the 1 -> 2 job scaling and the projected time of the full study at 30 seeds.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 
 #include "core/exp/batch.h"
@@ -58,7 +60,8 @@ int BenchStudy(int seeds, int generations) {
   std::vector<exp::BatchRun> runs = exp::ExpandPlan(small), realRuns = exp::ExpandPlan(real);
   std::vector<int> gens, realGens;
   std::vector<double> costs;
-  if (!CheckBatchExperiments(runs, &gens, &costs) || !CheckBatchExperiments(realRuns, &realGens)) return kExitBadInput;
+  if (!CheckBatchExperiments(small, runs, &gens, &costs) || !CheckBatchExperiments(real, realRuns, &realGens))
+    return kExitBadInput;
   std::map<std::string, int> realGenerationsOf;  // key -> the plan's real generation count
   for (std::size_t i = 0; i < realRuns.size(); ++i) realGenerationsOf[realRuns[i].key] = realGens[i];
   std::vector<int> all(runs.size());
@@ -66,7 +69,7 @@ int BenchStudy(int seeds, int generations) {
 
   std::string tmp = TempFolder();
   if (tmp.empty()) {
-    PrintError("bench", "cannot create a temporary folder");
+    PrintError("bench", std::string("cannot create a temporary folder: ") + std::strerror(errno));
     return kExitFailure;
   }
   std::printf("study '%s': %zu runs (%zu tasks x %zu methods x %d seed(s), %d generations each), files written:\n",

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/utf8.h"
+#include "core/exp/experiment.h"
 #include "core/sim/world_file.h"
 
 namespace kgp::cli {
@@ -107,6 +109,14 @@ bool ArgReader::Value(std::string_view name, double* out) {
   return true;
 }
 
+bool ArgReader::Setting(std::vector<std::string>* out) {
+  std::string text, problem;
+  if (!TakeValue("--set", &text)) return false;
+  if (!exp::CheckSetting(text, &problem)) Error("--set " + base::EscapeNonUtf8(text) + ": " + problem);
+  else out->push_back(text);
+  return true;
+}
+
 bool ArgReader::Positional(std::string* out) {
   const std::string& a = Current();
   if (!a.empty() && a[0] == '-' && a != "-") return false;
@@ -125,18 +135,22 @@ int ArgReader::Error(const std::string& message) {
 }
 
 bool ReadFile(const std::string& path, std::string* contents, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) {
     *error = "cannot open '" + path + "': " + std::strerror(errno);
     return false;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    *error = "cannot read '" + path + "'";
+  std::string text;
+  char buf[65536];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  const int failure = std::ferror(f) ? (errno != 0 ? errno : EIO) : 0;  // a folder reads as EISDIR
+  std::fclose(f);
+  if (failure != 0) {
+    *error = "cannot read '" + path + "': " + std::strerror(failure);
     return false;
   }
-  *contents = ss.str();
+  *contents = std::move(text);
   return true;
 }
 

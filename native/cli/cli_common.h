@@ -41,6 +41,9 @@ class ArgReader {
   bool Value(std::string_view name, std::uint64_t* out);
   bool Value(std::string_view name, int* out, int min, int max);
   bool Value(std::string_view name, double* out);
+  /// `--set key.path=value`, checked (exp::CheckSetting) and appended to *out; a malformed
+  /// one is an error ("--set name=caf\xE9: a byte that is not UTF-8 (0xE9) at column 9").
+  bool Setting(std::vector<std::string>* out);
   /// A positional argument (one not starting with '-').
   bool Positional(std::string* out);
   /// Reports the current argument as unknown; returns kExitBadInput.

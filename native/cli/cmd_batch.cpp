@@ -37,7 +37,8 @@ const char kHelp[] =
     "                      of SLURM_ARRAY_TASK_COUNT)\n"
     "  --only LIST         run only these run indices, e.g. 3,5-9 (what --status prints)\n"
     "  --out DIR           batch folder (default runs/<plan or first experiment name>)\n"
-    "  --list              print the runs (index, folder, seed) and exit\n"
+    "  --list              print the runs (index, folder, seed) and exit; with --shard or\n"
+    "                      --only, the selected ones\n"
     "  --status DIR        print how many runs of DIR are finished and the missing ones'\n"
     "                      indices in Slurm array syntax (sbatch --array=LIST)\n"
     "  --quiet             no progress display\n\n"
@@ -170,10 +171,14 @@ int Status(const std::string& dir) {
   return kExitOk;
 }
 
-int ListRuns(const std::vector<exp::BatchRun>& runs) {
-  for (const exp::BatchRun& r : runs)
+// The selected runs (all of them without --shard or --only).
+int ListRuns(const std::vector<exp::BatchRun>& runs, const std::vector<int>& selected) {
+  for (int i : selected) {
+    const exp::BatchRun& r = runs[static_cast<std::size_t>(i)];
     std::printf("%d %s %llu\n", r.index, r.folder.c_str(), static_cast<unsigned long long>(r.seed));
-  std::printf("%zu runs\n", runs.size());
+  }
+  if (selected.size() == runs.size()) std::printf("%zu runs\n", runs.size());
+  else std::printf("%zu of %zu runs selected\n", selected.size(), runs.size());
   return kExitOk;
 }
 
@@ -185,8 +190,8 @@ bool ParseArgs(const Args& argv, Options* o, int* rc) {
     if (args.Help(kHelp)) return false;
     if (args.Flag("--quiet")) o->quiet = true;
     else if (args.Flag("--list")) o->list = true;
-    else if (args.Value("--set", &value)) o->settings.push_back(value);
-    else if (args.Value("--methods", &o->methods) || args.Value("--seeds", &o->seeds, 1, 100000) ||
+    else if (args.Setting(&o->settings) || args.Value("--methods", &o->methods) ||
+             args.Value("--seeds", &o->seeds, 1, 100000) ||
              args.Value("--generations", &o->generations, 1, 10000000) || args.Value("--jobs", &o->jobs, 1, 4096) ||
              args.Value("--shard", &o->shard) || args.Value("--only", &o->only) || args.Value("--out", &o->out) ||
              args.Value("--status", &o->status)) {
@@ -215,12 +220,12 @@ int RunBatch(const Args& argv) {
   exp::StudyPlan plan;
   if (!BuildPlan(o, &plan) || !ApplyOverrides(o, &plan)) return kExitBadInput;
   std::vector<exp::BatchRun> runs = exp::ExpandPlan(plan);
-  if (o.list) return ListRuns(runs);
   std::vector<int> generations, selected;
   std::vector<double> costs;
   std::string tag;
-  if (!CheckBatchExperiments(runs, &generations, &costs) || !SelectRuns(o, static_cast<int>(runs.size()), &selected, &tag))
-    return kExitBadInput;
+  if (!SelectRuns(o, static_cast<int>(runs.size()), &selected, &tag)) return kExitBadInput;
+  if (o.list) return ListRuns(runs, selected);
+  if (!CheckBatchExperiments(plan, runs, &generations, &costs)) return kExitBadInput;
 
   BatchOptions opts;
   opts.outDir = o.out.empty() ? "runs/" + Stem(o.files.front()) : o.out;

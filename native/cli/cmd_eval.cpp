@@ -3,6 +3,7 @@
 // type when a task kind is given.
 #include <cstdio>
 
+#include "core/base/json.h"
 #include "core/exp/behaviour.h"
 #include "core/exp/controller_file.h"
 #include "core/fitness/fitness.h"
@@ -123,7 +124,7 @@ void PrintReport(const Options& o, const exp::BehaviourReport& report, const Fit
     base::Json j = sim::SummaryToJson(report.summary);
     if (!o.task.empty()) j["mean_fitness"] = meter.Mean();
     if (!o.classify.empty()) j["behaviour"] = exp::BehaviourToJson(o.kind, behaviour, report.metrics);
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", base::DumpJsonLine(j).c_str());
     return;
   }
   std::fputs(sim::SummaryToText(report.summary).c_str(), stdout);

@@ -3,9 +3,12 @@
 // the rest.
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "core/base/json.h"
+#include "core/base/utf8.h"
 #include "core/exp/batch.h"
 #include "core/exp/report.h"
 #include "native/cli/cli_common.h"
@@ -29,7 +32,8 @@ const char kHelp[] =
     "  summary.csv    one row per task and method, beside FILE.html\n"
     "  summary.json   the same with the per-generation bands (report/1), beside FILE.html\n"
     "Runs listed in batch.json but absent or unfinished are left out and listed on the page.\n"
-    "Behaviour types come from stats.csv's behaviour column; without it they are unknown.\n"
+    "Behaviour types come from stats.csv's behaviour column; without it, or when no generation\n"
+    "was classified (the column is all 0), they are unknown.\n"
     "The same folders give the same bytes.\n\n"
     "  -o FILE.html    the page (default DIR/report.html; required for several folders)\n"
     "  --quiet         print nothing on success\n\n"
@@ -43,9 +47,11 @@ struct Options {
   bool quiet = false;
 };
 
-bool IsDirectory(const std::string& path) {
+// "" when `path` is a folder, else why not ("No such file or directory", "not a folder").
+std::string NotAFolder(const std::string& path) {
   struct stat st {};
-  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+  if (stat(path.c_str(), &st) != 0) return std::strerror(errno);
+  return S_ISDIR(st.st_mode) ? "" : "not a folder";
 }
 
 std::string StripSlashes(std::string path) {
@@ -72,7 +78,7 @@ bool LoadRun(const std::string& dir, exp::ReportRun* run) {
     PrintDiagnostics(statsFile, ds, text);
     return false;
   }
-  run->folder = dir;
+  run->folder = base::EscapeNonUtf8(dir);  // shown on the page and in summary.json only
   return true;
 }
 
@@ -109,12 +115,12 @@ bool LoadBatch(const std::string& dir, std::vector<exp::ReportRun>* runs, exp::R
 }
 
 bool LoadFolder(const std::string& dir, std::vector<exp::ReportRun>* runs, std::vector<exp::ReportSource>* sources) {
-  if (!IsDirectory(dir)) {
-    PrintError("report", "'" + dir + "': no such folder");
+  if (std::string why = NotAFolder(dir); !why.empty()) {
+    PrintError("report", "'" + dir + "': " + why);
     return false;
   }
   exp::ReportSource source;
-  source.path = dir;
+  source.path = base::EscapeNonUtf8(dir);
   if (PathExists(dir + "/batch.json")) {
     if (!LoadBatch(dir, runs, &source)) return false;
   } else if (PathExists(dir + "/stats.csv") && PathExists(dir + "/experiment.json")) {
@@ -132,6 +138,16 @@ bool LoadFolder(const std::string& dir, std::vector<exp::ReportRun>* runs, std::
   }
   sources->push_back(std::move(source));
   return true;
+}
+
+// Why some runs' behaviour is unknown: no behaviour column, or no generation classified.
+void PrintBehaviourUnknown(const exp::Report& report) {
+  const int noColumn = report.behaviourUnknownRuns - report.behaviourUnclassifiedRuns;
+  if (noColumn > 0) std::printf("behaviour unknown for %d runs (no behaviour column in stats.csv)\n", noColumn);
+  if (report.behaviourUnclassifiedRuns > 0)
+    std::printf("behaviour unknown for %d runs (no generation was classified: the behaviour column is all 0; "
+                "see evolution.classify_every and task.behaviour)\n",
+                report.behaviourUnclassifiedRuns);
 }
 
 bool ParseArgs(const Args& argv, Options* o, int* rc) {
@@ -173,18 +189,17 @@ int RunReport(const Args& argv) {
   exp::Report report = exp::BuildReport(std::move(runs), std::move(sources));
   std::string folder = FolderOf(o.out), error;
   const std::string csvFile = folder + "/summary.csv", jsonFile = folder + "/summary.json";
-  if (!MakeDirectories(folder, &error) ||
-      !WriteFileAtomic(o.out, exp::ReportHtml(report, kKgpVersion), &error) ||
-      !WriteFileAtomic(csvFile, exp::ReportSummaryCsv(report), &error) ||
-      !WriteFileAtomic(jsonFile, base::DumpJson(exp::ReportSummaryJson(report, kKgpVersion)), &error)) {
+  const std::string html = exp::ReportHtml(report, kKgpVersion), csv = exp::ReportSummaryCsv(report),
+                    json = base::DumpJson(exp::ReportSummaryJson(report, kKgpVersion));
+  if (!MakeDirectories(folder, &error) || !WriteFileAtomic(o.out, html, &error) ||
+      !WriteFileAtomic(csvFile, csv, &error) || !WriteFileAtomic(jsonFile, json, &error)) {
     PrintError("report", error);
     return kExitFailure;
   }
   if (!o.quiet) {
     std::printf("%zu runs (%d missing), %zu groups -> %s, %s, %s\n", report.runs.size(), report.missingRuns,
                 report.groups.size(), o.out.c_str(), csvFile.c_str(), jsonFile.c_str());
-    if (report.behaviourUnknownRuns > 0)
-      std::printf("behaviour unknown for %d runs (no behaviour column in stats.csv)\n", report.behaviourUnknownRuns);
+    PrintBehaviourUnknown(report);
   }
   return kExitOk;
 }

@@ -28,7 +28,8 @@ const char kHelp[] =
     "  --seed S            override the experiment's seed\n"
     "  --generations N     override evolution.generations\n"
     "  --set k.p=v         override any experiment value, e.g. --set evolution.population=50\n"
-    "  --out DIR           run folder (default runs/<experiment file name>-seed<S>)\n"
+    "  --out DIR           run folder (default runs/<experiment file name>-seed<S>): new or\n"
+    "                      empty (a folder holding a run continues with --resume)\n"
     "  --resume DIR        continue an interrupted run from its last snapshot; ends with the\n"
     "                      same files as an uninterrupted run\n"
     "  --quiet             no progress display\n";
@@ -51,21 +52,30 @@ std::string ProgressDetail(const exp::Stats& s) {
   return buf;
 }
 
-void ReportNonFinite(const exp::Run& run, bool* reported) {
+// The first non-finite fitness value, as a warning naming where the script is: its file, or
+// the experiment file's /task/source with the script's line quoted.
+void ReportNonFinite(const exp::Run& run, const std::string& file, bool* reported) {
   if (*reported || run.NonFinite().count == 0) return;
   *reported = true;
   const exp::ExperimentDef& e = run.Experiment();
   base::Diagnostic d = run.NonFinite().first;
   d.severity = base::Severity::kWarning;
   d.message += " (counted as the worst fitness; reported once)";
-  PrintDiagnostics(e.task.fitnessFile.empty() ? "(task.source)" : e.task.fitnessFile, {d}, e.task.source);
+  if (!e.task.fitnessFile.empty()) {
+    PrintDiagnostics(e.task.fitnessFile, {d}, e.task.source);
+    return;
+  }
+  base::Diagnostics addressed;
+  base::AddressTextErrors({d}, exp::kTaskSourcePath, &addressed);
+  std::fprintf(stderr, "%s%s\n", base::FormatDiagnostic(file, addressed[0]).c_str(),
+               base::SourceExcerpt(e.task.source, d.line, d.column).c_str());
 }
 
-int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
+int Evolve(exp::Run* run, const std::string& file, const std::string& dir, bool quiet) {
   Progress progress(run->Experiment().generations, quiet);
   bool reported = run->NonFinite().count > 0;
   int rc = EvolveInFolder("run", run, dir, [&](const exp::Stats& s) {
-    ReportNonFinite(*run, &reported);
+    ReportNonFinite(*run, file, &reported);
     progress.Update(run->Generation(), ProgressDetail(s));
   });
   if (rc != kExitOk) return rc;
@@ -76,18 +86,32 @@ int Evolve(exp::Run* run, const std::string& dir, bool quiet) {
   return kExitOk;
 }
 
+// A new run's folder: absent, empty, or left by a run that stopped before writing
+// experiment.json (an empty snapshots/); never a folder holding a run or anything else.
+bool CheckNewRunFolder(const std::string& dir) {
+  if (PathExists(dir + "/experiment.json")) {
+    PrintError("run", "'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
+    return false;
+  }
+  if (!PathExists(dir)) return true;
+  std::vector<std::string> entries = ListDirectory(dir);
+  bool leftover = entries.size() == 1 && entries[0] == "snapshots" && ListDirectory(dir + "/snapshots").empty();
+  if (entries.empty() || leftover) return true;
+  PrintError("run", "'" + dir + "' is not empty and holds no run (no experiment.json): choose another --out");
+  return false;
+}
+
 // --seed and --generations become settings, after the --set ones.
 bool ParseArgs(const Args& argv, Options* o, int* rc) {
   ArgReader args("run", argv);
-  std::string value;
   long long seed = -1, generations = -1;
   *rc = kExitOk;
   while (args.Next()) {
     if (args.Help(kHelp)) return false;
     if (args.Flag("--quiet")) o->quiet = true;
-    else if (args.Value("--set", &value)) o->settings.push_back(value);
-    else if (args.Value("--seed", &seed, 0, (1LL << 53)) || args.Value("--generations", &generations, 1, 10000000) ||
-             args.Value("--out", &o->out) || args.Value("--resume", &o->resume)) {
+    else if (args.Setting(&o->settings) || args.Value("--seed", &seed, 0, (1LL << 53)) ||
+             args.Value("--generations", &generations, 1, 10000000) || args.Value("--out", &o->out) ||
+             args.Value("--resume", &o->resume)) {
     } else if (o->experiment.empty() && args.Positional(&o->experiment)) {
     } else {
       *rc = args.Unknown();
@@ -116,15 +140,12 @@ int RunRun(const Args& argv) {
   if (resuming) {
     if (!ResumeFromLastSnapshot("run", run.get(), dir)) return kExitBadInput;
   } else {
-    if (PathExists(dir + "/experiment.json")) {
-      PrintError("run", "'" + dir + "' already holds a run: continue it with --resume " + dir + " or choose --out");
-      return kExitBadInput;
-    }
+    if (!CheckNewRunFolder(dir)) return kExitBadInput;
     if (!MakeRunFolder("run", dir)) return kExitFailure;
     run->Start();
   }
   if (!WriteExperimentFile("run", *run, dir)) return kExitFailure;
-  return Evolve(run.get(), dir, o.quiet);
+  return Evolve(run.get(), file, dir, o.quiet);
 }
 
 }  // namespace kgp::cli

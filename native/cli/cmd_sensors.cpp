@@ -67,7 +67,7 @@ void PrintReadings(const Options& o, const sim::RobotState& r) {
       j["ir"].push_back(s.ir[i]);
       j["light"].push_back(s.light[i]);
     }
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", base::DumpJsonLine(j).c_str());
     return;
   }
   const sim::Pose& p = r.pose;

@@ -1,6 +1,7 @@
 // kgp sim: run a world headless with fixed controllers and summarise what the robots did.
 #include <cstdio>
 
+#include "core/base/json.h"
 #include "core/base/rng.h"
 #include "core/sim/sim_run.h"
 #include "core/sim/world.h"
@@ -93,7 +94,7 @@ int RunSim(const Args& argv) {
     PrintError("sim", error);
     return kExitFailure;
   }
-  if (o.json) std::printf("%s\n", sim::SummaryToJson(summary).dump().c_str());
+  if (o.json) std::printf("%s\n", base::DumpJsonLine(sim::SummaryToJson(summary)).c_str());
   else std::fputs(sim::SummaryToText(summary).c_str(), stdout);
   return kExitOk;
 }

@@ -20,19 +20,36 @@ bool WriteJsonFile(std::string_view command, const std::string& path, const base
   return false;
 }
 
+LoadedRun LoadRunQuietly(const std::string& file, const std::vector<std::string>& settings) {
+  LoadedRun loaded;
+  if (!ReadFile(file, &loaded.text, &loaded.readError)) return loaded;
+  if (exp::LoadExperiment(loaded.text, file, ReadFileForCore, settings, &loaded.def, &loaded.diagnostics))
+    loaded.run = exp::Run::Create(loaded.def, &loaded.diagnostics);
+  return loaded;
+}
+
+void PrintLoadProblems(std::string_view command, const std::string& file, const LoadedRun& loaded,
+                       std::set<std::string>* shown) {
+  if (!loaded.readError.empty()) PrintError(command, loaded.readError);
+  const std::string& script = loaded.def.task.fitnessFile;
+  for (base::Diagnostic d : loaded.diagnostics) {
+    std::string line;
+    if (!script.empty() && d.file == script) {  // quote the script, not the experiment file
+      d.file.clear();
+      line = base::FormatDiagnostic(script, d, loaded.def.task.source);
+    } else {
+      line = base::FormatDiagnostic(file, d, loaded.text);
+    }
+    if (shown && !shown->insert(line).second) continue;
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
+
 std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& file,
                                   const std::vector<std::string>& settings) {
-  std::string text;
-  if (!ReadInput(command, file, &text)) return nullptr;
-  exp::ExperimentDef def;
-  base::Diagnostics ds;
-  if (!exp::LoadExperiment(text, file, ReadFileForCore, settings, &def, &ds)) {
-    PrintDiagnostics(file, ds, text);
-    return nullptr;
-  }
-  std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
-  if (!run) PrintDiagnostics(file, ds, text);
-  return run;
+  LoadedRun loaded = LoadRunQuietly(file, settings);
+  if (!loaded.run) PrintLoadProblems(command, file, loaded);
+  return std::move(loaded.run);
 }
 
 bool MakeRunFolder(std::string_view command, const std::string& dir) {

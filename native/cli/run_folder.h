@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,21 @@ bool IsSnapshotName(const std::string& name);
 /// Writes `j` (canonical layout) to `path` atomically; false after reporting the error.
 bool WriteJsonFile(std::string_view command, const std::string& path, const base::Json& j);
 
+/// What loading an experiment file and creating its run gave.
+struct LoadedRun {
+  std::string text;               ///< the experiment file's text
+  std::string readError;          ///< why the file could not be read ("" if it was)
+  exp::ExperimentDef def;         ///< the experiment, once it loaded
+  base::Diagnostics diagnostics;  ///< located problems (and warnings)
+  std::unique_ptr<exp::Run> run;  ///< nullptr if anything was wrong
+};
+/// Loads the experiment `file` with `settings` overrides and creates its run; prints nothing.
+LoadedRun LoadRunQuietly(const std::string& file, const std::vector<std::string>& settings);
+/// Prints why `loaded` failed: the read error as "kgp COMMAND: ...", the diagnostics against
+/// `file` (quoting its lines, or the fitness script's for errors in the script's file).
+/// Lines already in `shown` (if given) are skipped, and every printed line is added to it.
+void PrintLoadProblems(std::string_view command, const std::string& file, const LoadedRun& loaded,
+                       std::set<std::string>* shown = nullptr);
 /// Loads the experiment `file` with `settings` overrides and creates its run; nullptr after
 /// printing located diagnostics.
 std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& file,

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <string_view>
 
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
@@ -135,4 +137,109 @@ TEST_CASE("ObjectReader reads fixed-length arrays, 64-bit integers and generator
                                         "of 1 to 16 digits, the increment odd");
   CHECK(FormatDiagnostic("f", ds[3]) == "f: /s/list: expected 2 points, found an array of 3");
   CHECK(RngToJson(rng) == Json::array({ToHex64(rng.GetState().state), ToHex64(rng.GetState().increment)}));
+}
+
+namespace {
+
+// The message of ParseJson's error for `text`, with its line and column.
+std::string ParseError(std::string_view text) {
+  Json j;
+  Diagnostics ds;
+  if (ParseJson(text, &j, &ds)) return "";
+  REQUIRE(ds.size() == 1);
+  return FormatDiagnostic("f.json", ds[0]);
+}
+
+// The first error ObjectReader reports for the value of "v" in `text`, read by `read`.
+template <typename Read>
+std::string ReadError(std::string_view text, Read read) {
+  Json j;
+  Diagnostics ds;
+  REQUIRE(ParseJson(text, &j, &ds));
+  {
+    ObjectReader r(j, "", &ds);
+    CHECK_FALSE(read(r));
+  }
+  REQUIRE(!ds.empty());
+  return FormatDiagnostic("f.json", ds[0]);
+}
+
+}  // namespace
+
+TEST_CASE("a key repeated in one object is an error at its second occurrence", "[base][json]") {
+  CHECK(ParseError("{\"a\": 1,\n \"b\": {\"c\": 1, \"c\": 2}}") ==
+        "f.json:2:16: key 'c' appears twice in this object (first at line 2, column 8)");
+  CHECK(ParseError(R"({"a": 1, "\u0061": 2})") == "f.json:1:10: key 'a' appears twice in this object (first at line 1, column 2)");
+  CHECK(ParseError(R"({"q\"": 1, "q\"": 2})") == "f.json:1:12: key 'q\"' appears twice in this object (first at line 1, column 2)");
+  CHECK(ParseError(R"([{"x": 1}, {"x": 2}, {"a": {"x": 3}, "x": 4}])").empty());  // other objects
+}
+
+TEST_CASE("bytes that are not UTF-8 are located and named", "[base][json]") {
+  CHECK(ParseError("{\"name\":\n \"caf\xE9\"}") == "f.json:2:6: invalid JSON: a byte that is not UTF-8 (0xE9)");
+  CHECK(ParseError("\xFF").find("f.json:1:1: invalid JSON: a byte that is not UTF-8 (0xFF)") == 0);
+}
+
+TEST_CASE("numbers too large for a double are ours to describe, at the number", "[base][json]") {
+  const std::string tail = " is too large (the largest magnitude is about 1.8e308)";
+  CHECK(ParseError(R"({"a": 1e309})") == "f.json:1:7: invalid JSON: number 1e309" + tail);
+  CHECK(ParseError(R"([0, -1e309])").find("f.json:1:5: invalid JSON: number -1e309" + tail) == 0);
+  CHECK(ParseError("{\n \"a\": 1e400}").find("f.json:2:7: invalid JSON: number 1e400" + tail) == 0);
+  CHECK(ParseError(R"({"a": 1e308})").empty());
+}
+
+TEST_CASE("serialising never throws: bad bytes become U+FFFD, UTF-8 stays byte for byte", "[base][json]") {
+  CHECK(DumpJson(Json{{"name", "caf\xE9"}}) == "{\n  \"name\": \"caf\xEF\xBF\xBD\"\n}\n");
+  CHECK(DumpJsonLine(Json::array({"x\xFF", 1})) == "[\"x\xEF\xBF\xBD\",1]");
+  CHECK(DumpJson(Json{{"name", "caf\xC3\xA9"}, {"n", 2.5}}) == Json{{"name", "caf\xC3\xA9"}, {"n", 2.5}}.dump(2) + "\n");
+}
+
+TEST_CASE("integer reads say what is wrong: a fraction, the range, or the notation", "[base][json]") {
+  auto Int = [](ObjectReader& r) {
+    int v = 0;
+    return r.Int("v", &v, 4, 100000);
+  };
+  auto Seed = [](ObjectReader& r) {
+    std::uint64_t v = 0;
+    return r.UInt64("v", &v);
+  };
+  CHECK(ReadError(R"({"v": 1e20})", Int) == "f.json: /v: value 1e+20 is out of range [4, 100000]");
+  CHECK(ReadError(R"({"v": 18446744073709551616})", Int) ==
+        "f.json: /v: value 1.8446744073709552e+19 is out of range [4, 100000]");
+  CHECK(ReadError(R"({"v": 3000000000})", Int) == "f.json: /v: value 3000000000 is out of range [4, 100000]");
+  CHECK(ReadError(R"({"v": 2.5})", Int) == "f.json: /v: expected an integer, found a fraction");
+  CHECK(ReadError(R"({"v": 1e2})", Int) == "f.json: /v: expected an integer, found 100 written with a decimal point or exponent");
+  CHECK(ReadError(R"({"v": "7"})", Int) == "f.json: /v: expected an integer, found a string");
+  CHECK(ReadError(R"({"v": 18446744073709551616})", Seed) ==
+        "f.json: /v: value 1.8446744073709552e+19 is out of range [0, 18446744073709551615]");
+  CHECK(ReadError(R"({"v": -1})", Seed) == "f.json: /v: value -1 is out of range [0, 18446744073709551615]");
+  CHECK(ReadError(R"({"v": 0.5})", Seed) == "f.json: /v: expected a non-negative integer, found a fraction");
+  CHECK(ReadError(R"({"v": 5.0})", Seed) ==
+        "f.json: /v: expected a non-negative integer, found 5 written with a decimal point or exponent");
+}
+
+TEST_CASE("number ranges print whole numbers without a fraction", "[base][json]") {
+  auto Unit = [](ObjectReader& r) {
+    double v = 0;
+    return r.Number("v", &v, 0, 1);
+  };
+  auto Threshold = [](ObjectReader& r) {
+    double v = 0;
+    return r.Number("v", &v, 0.1, 3);
+  };
+  CHECK(ReadError(R"({"v": 2})", Unit) == "f.json: /v: value 2 is out of range [0, 1]");
+  CHECK(ReadError(R"({"v": -0.25})", Unit) == "f.json: /v: value -0.25 is out of range [0, 1]");
+  CHECK(ReadError(R"({"v": 0})", Threshold) == "f.json: /v: value 0 is out of range [0.1, 3]");
+}
+
+TEST_CASE("diagnostics about another file get no excerpt of this one", "[base]") {
+  Diagnostic d = TextError(1, 3, "unknown name 'q'");
+  d.file = "task.fit";
+  CHECK(FormatDiagnostic("exp.json", d, "{\"task\": 1}") == "task.fit:1:3: unknown name 'q'");
+  CHECK(SourceExcerpt("a\nxyz q\n", 2, 5) == "\n  xyz q\n      ^");
+  Diagnostics addressed;
+  AddressTextErrors({TextError(2, 14, "unknown name 'q'"), PathError("", "empty")}, "/task/source", &addressed);
+  REQUIRE(addressed.size() == 2);
+  CHECK(FormatDiagnostic("exp.json", addressed[0], "{\n\"task\": 1}") ==
+        "exp.json: /task/source: line 2, column 14: unknown name 'q'");
+  CHECK(FormatDiagnostic("exp.json", addressed[1]) == "exp.json: /task/source: empty");
 }

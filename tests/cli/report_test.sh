@@ -51,7 +51,7 @@ check "a missing run is listed, not fatal" $([ $rc = 0 ] && grep -q "obstacle_li
 
 # --- bad input: exit 2, the file and line named, nothing written
 run report "$tmp/nonexistent" -o "$tmp/never/r.html"
-check "a missing folder exits 2" $([ $rc = 2 ] && grep -q "no such folder" <<<"$err" && [ ! -e "$tmp/never" ]; ok $?)
+check "a missing folder exits 2" $([ $rc = 2 ] && grep -q "No such file or directory" <<<"$err" && [ ! -e "$tmp/never" ]; ok $?)
 mkdir -p "$tmp/empty"
 run report "$tmp/empty"
 check "a folder that is not a batch or run folder exits 2" $([ $rc = 2 ] && grep -q "neither a batch folder" <<<"$err" &&

@@ -198,3 +198,57 @@ TEST_CASE("batch.json lists every run for --status", "[batch]") {
   CHECK(!BestIsFinal(R"({"kgp": "controller/1", "generation": 18446744073709551615})", 0));  // not -1
   CHECK(!BestIsFinal(R"({"kgp": "controller/1", "generation": 99.0})", 100));
 }
+
+TEST_CASE("errors a plan's own settings cause are the plan's, at /settings/N", "[batch]") {
+  StudyPlan plan;
+  base::Diagnostics ds;
+  REQUIRE(ParseStudyPlan(R"({"kgp": "study/1", "tasks": ["obstacle", "wall"], "methods": ["tree"], "seeds": 1,
+                             "settings": ["evolution.generations=2", "a=1", "world={\"size\": [1, 1]}"]})",
+                         "studies/p.json", &plan, &ds));
+  CHECK(plan.ownSettings == 3);
+  plan.settings.push_back("b=2");  // as kgp batch --set adds it: not the plan's
+  std::vector<BatchRun> runs = ExpandPlan(plan);
+  CHECK(runs[1].planPath == "/tasks/1");
+  base::Diagnostics load = {base::PathError("/a", "unknown key 'a'"), base::PathError("/world/size", "bad size"),
+                            base::PathError("/b", "unknown key 'b'"), base::PathError("/evolution/population", "small"),
+                            base::TextError(1, 1, "invalid JSON")};
+  AddressSettingErrors(plan, runs[0], &load);
+  CHECK(base::FormatDiagnostic("obstacle_tree.json", load[0]) == "studies/p.json: /settings/1: unknown key 'a'");
+  CHECK(base::FormatDiagnostic("obstacle_tree.json", load[1]) == "studies/p.json: /settings/2: /world/size: bad size");
+  CHECK(base::FormatDiagnostic("obstacle_tree.json", load[2]) == "obstacle_tree.json: /b: unknown key 'b'");
+  CHECK(base::FormatDiagnostic("obstacle_tree.json", load[3]) == "obstacle_tree.json: /evolution/population: small");
+  CHECK(base::FormatDiagnostic("obstacle_tree.json", load[4]) == "obstacle_tree.json:1:1: invalid JSON");
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": ["wall"], "settings": ["name=x", "a..b=1"]})") ==
+        "studies/p.json: /settings/1: expected key.path=value, found 'a..b=1'");
+}
+
+TEST_CASE("batch.json is read with every field's type checked", "[batch]") {
+  StudyPlan plan = PaperPlan();
+  plan.seeds = 1;
+  std::vector<BatchRun> runs = ExpandPlan(plan);
+  const base::Json good = BatchJson(plan, runs, std::vector<int>(runs.size(), 100));
+  auto error = [&](const std::string& pointer, const base::Json& value) {
+    base::Json doc = good;
+    doc[base::Json::json_pointer(pointer)] = value;
+    std::vector<BatchEntry> entries;
+    base::Diagnostics ds;
+    if (ParseBatchJson(doc, &entries, &ds)) return std::string();
+    REQUIRE(!ds.empty());
+    return base::FormatDiagnostic("batch.json", ds[0]);
+  };
+  CHECK(error("/name", "paper").empty());
+  CHECK(error("/runs/1/index", "1") == "batch.json: /runs/1/index: expected an integer, found a string");
+  CHECK(error("/runs/1/index", 7) == "batch.json: /runs/1/index: expected 1 (runs are listed in index order), found 7");
+  CHECK(error("/runs/0/seed", -1) == "batch.json: /runs/0/seed: value -1 is out of range [0, 18446744073709551615]");
+  CHECK(error("/runs/0/generations", 1e10) == "batch.json: /runs/0/generations: value 10000000000 is out of range [1, 100000000]");
+  CHECK(error("/runs/0/seed_index", 4294967296) == "batch.json: /runs/0/seed_index: value 4294967296 is out of range [0, 99999]");
+  CHECK(error("/runs/0/method", 3) == "batch.json: /runs/0/method: expected a string, found a number");
+  CHECK(error("/runs/0/folder", "../elsewhere") ==
+        "batch.json: /runs/0/folder: expected a folder inside the batch folder (a relative path without '.' or '..'), "
+        "found '../elsewhere'");
+  CHECK(error("/seeds", "ten") == "batch.json: /seeds: expected an integer, found a string");
+  CHECK(error("/settings", base::Json::array({1})) == "batch.json: /settings/0: expected a string, found a number");
+  // Names from file names are only shown: bytes that are not UTF-8 are escaped, never thrown on.
+  plan.name = "caf\xE9";
+  CHECK(BatchJson(plan, runs, {})["name"] == "caf\\xE9");
+}

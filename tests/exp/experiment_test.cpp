@@ -89,7 +89,7 @@ TEST_CASE("command-line overrides reach any value", "[exp]") {
   CHECK(def.seed == 7);
   CHECK(def.method == "linear");
   CHECK(FirstError(R"({"kgp": "experiment/1"})", {"evolution.population"}) ==
-        "exp/e.json: --set expects key.path=value, found 'evolution.population'");
+        "exp/e.json: setting 'evolution.population': expected key.path=value");
 }
 
 TEST_CASE("the resolved experiment is self-contained and reloads to the same", "[exp]") {
@@ -129,7 +129,7 @@ TEST_CASE("bad experiment files give located errors", "[exp]") {
   CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "cases": [{"s": [4294967301, 0, 0, 0, 0, 0, 0, 0]}]}})") ==
         "exp/e.json: /task/cases/0/s: expected 8 integers in 0..1023");
   CHECK(FirstError(R"({"kgp": "experiment/1", "world": "w.json", "task": {"fitness": "t.fit", "params": {"alpha": 1e400}}})") ==
-        "exp/e.json:1:93: number overflow parsing '1e400'");
+        "exp/e.json:1:93: invalid JSON: number 1e400 is too large (the largest magnitude is about 1.8e308)");
   // An error inside a referenced world file names that file.
   ExperimentDef def;
   base::Diagnostics ds;
@@ -138,4 +138,28 @@ TEST_CASE("bad experiment files give located errors", "[exp]") {
                              "exp/e.json", read, {}, &def, &ds));
   CHECK(base::FormatDiagnostic("exp/e.json", ds[0]) ==
         "exp/w.json: /robots/0/pos: the robot does not fit inside the arena there");
+}
+
+TEST_CASE("settings are checked for their form and for UTF-8 before they are applied", "[exp]") {
+  std::string problem;
+  CHECK(CheckSetting("evolution.population=50", &problem));
+  CHECK(CheckSetting("name=caf\xC3\xA9", &problem));
+  CHECK_FALSE(CheckSetting("name=caf\xE9", &problem));
+  CHECK(problem == "a byte that is not UTF-8 (0xE9) at column 9");
+  for (const char* bad : {"seed", "=3", ".a=1", "a.=1", "a..b=1"}) {
+    CHECK_FALSE(CheckSetting(bad, &problem));
+    CHECK(problem == "expected key.path=value");
+  }
+  CHECK(SettingPath("evolution.population=50") == "/evolution/population");
+  CHECK(SettingPath("task.params.a/b=1") == "/task/params/a~1b");
+  CHECK(SettingPath("seed").empty());
+  CHECK(FirstError(R"({"kgp": "experiment/1"})", {"name=caf\xE9"}) ==
+        "exp/e.json: setting 'name=caf\\xE9': a byte that is not UTF-8 (0xE9) at column 9");
+  CHECK(FirstError(R"({"kgp": "experiment/1", "seed": 5})", {"seed.x=1"}) ==
+        "exp/e.json: /seed/x: cannot be set: /seed is not an object");
+}
+
+TEST_CASE("a key repeated in an experiment file is refused", "[exp]") {
+  CHECK(FirstError("{\"kgp\": \"experiment/1\", \"world\": \"w.json\",\n \"task\": {\"fitness\": \"t.fit\"}, \"world\": \"w.json\"}") ==
+        "exp/e.json:2:32: key 'world' appears twice in this object (first at line 1, column 25)");
 }

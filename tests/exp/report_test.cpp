@@ -253,6 +253,16 @@ TEST_CASE("report: stats.csv without a behaviour column leaves behaviour unknown
   // A column of zeros only (never classified) is unknown too.
   Report zeros = BuildReport({Run("obstacle", "tree", 1, Csv({1, 2, 1}, {3, 4, 3}, {0, 0, 0}))}, {});
   CHECK(zeros.behaviourUnknownRuns == 1);
+  CHECK(zeros.behaviourUnclassifiedRuns == 1);  // the column is there: no generation was classified
+  CHECK(report.behaviourUnclassifiedRuns == 0);
+}
+
+TEST_CASE("report: a metric constant but for its last digit charts without hanging", "[exp][report]") {
+  const std::string csv = std::string(kHeader) +
+                          "\n0,20,8.25,0,89.2,89.2,89.2,1.2206072645530175,0,0,0,0,0,0"
+                          "\n1,20,10.7,4,90.8,90.8,90.8,1.2206072645530173,0,0,0,0,0,0\n";
+  Report report = BuildReport({Run("obstacle", "tree", 1, csv)}, {});
+  CHECK(ReportHtml(report, "").find("entropy") != std::string::npos);
 }
 
 TEST_CASE("report: columns are found by name, in any order", "[exp][report]") {

@@ -252,11 +252,12 @@ TEST_CASE("integers in snapshots are range-checked, never wrapped", "[exp][snaps
   CHECK(with("/evolution/world/robots/0/ir/0", wraps) ==
         "/evolution/world/robots/0/ir/0: value 4294967297 is out of range [0, 1023]");
   CHECK(with("/generation", wraps) == "/generation: value 4294967297 is out of range [0, 2147483647]");
-  CHECK(with("/history/0/collisions", 1e300) == "/history/0/collisions: expected an integer, found a fraction");
+  CHECK(with("/history/0/collisions", 1e300) == "/history/0/collisions: value 1e+300 is out of range [0, 9007199254740992]");
+  CHECK(with("/history/0/collisions", 2.5) == "/history/0/collisions: expected an integer, found a fraction");
   CHECK(with("/evolution/world/robots/1/pose", base::Json::array({1, 2})) ==
         "/evolution/world/robots/1/pose: expected an array of 3 numbers, found an array of 2");
   CHECK(with("/evolution/world/robots/0/pose/0", 1e300) ==
-        "/evolution/world/robots/0/pose/0: value 1e+300 is out of range [-1000000.0, 1000000.0]");
+        "/evolution/world/robots/0/pose/0: value 1e+300 is out of range [-1000000, 1000000]");
   CHECK(with("/evolution/generation", 0) ==
         "/evolution/generation: expected 1 (the generation of the enclosing document), found 0");
   CHECK(with("/evolution/controllers/0", base::Json::array({0.5})) ==

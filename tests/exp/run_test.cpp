@@ -140,3 +140,19 @@ TEST_CASE("a robot stuck in a cage is rescued when rescue is on", "[exp]") {
     CHECK(outside == enabled);
   }
 }
+
+TEST_CASE("errors in a fitness script name its file, or /task/source with the script's position", "[exp]") {
+  exp::ExperimentDef def = LoadAsset("obstacle_tree");
+  def.task.source = "let a = 1;\nm1 + q * a";
+  def.task.fitnessFile.clear();  // inline, as in {"task": {"source": ...}}
+  base::Diagnostics ds;
+  CHECK_FALSE(exp::Run::Create(def, &ds));
+  REQUIRE(ds.size() == 1);
+  CHECK(base::FormatDiagnostic("exp.json", ds[0], "{\n\"task\": {}}") ==
+        "exp.json: /task/source: line 2, column 6: unknown name 'q'");
+  def.task.fitnessFile = "task.fit";
+  ds.clear();
+  CHECK_FALSE(exp::Run::Create(def, &ds));
+  REQUIRE(ds.size() == 1);
+  CHECK(base::FormatDiagnostic("exp.json", ds[0], "{\n\"task\": {}}") == "task.fit:2:6: unknown name 'q'");
+}

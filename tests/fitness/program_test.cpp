@@ -350,3 +350,12 @@ TEST_CASE("fitness: fitness evaluation golden hash", "[fitness][golden]") {
   CHECK(report.count > 0);  // the division by (3 + turn) is sometimes by zero
   CHECK(h.HexDigest() == "8ca4988165378e3f");
 }
+
+TEST_CASE("fitness: comments hold UTF-8 text only (the script is written into JSON files)", "[fitness]") {
+  Program p;
+  Diagnostics diags;
+  CHECK(kgp::fitness::Compile("# caf\xC3\xA9 \xE2\x82\xAC\nm1", &p, &diags));
+  CHECK_FALSE(kgp::fitness::Compile("m1 + m2\n\n# caf\xFF and \xE9\n", &p, &diags));
+  REQUIRE(diags.size() == 1);
+  CHECK(kgp::base::FormatDiagnostic("task.fit", diags[0]) == "task.fit:3:6: a byte that is not UTF-8 (0xFF) in a comment");
+}

@@ -147,7 +147,7 @@ TEST_CASE("bad ADF parameters are located by JSON path", "[gp][adf]") {
   CHECK(ParamsError(R"J({"adf_cout": 2})J") == "/method/adf_cout: unknown key 'adf_cout'");
   CHECK(ParamsError(R"J({"max_depth": 2})J") == "/method/init_depth: init_depth 4 exceeds max_depth 2");
   CHECK(ParamsError(R"J({"crossover_probability": -1})J") ==
-        "/method/crossover_probability: value -1.0 is out of range [0.0, 1.0]");
+        "/method/crossover_probability: value -1 is out of range [0, 1]");
   CHECK(ParamsError("[]") == "/method: expected an object, found an array");
 }
 

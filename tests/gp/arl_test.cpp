@@ -152,8 +152,8 @@ TEST_CASE("bad ARL parameters are located by JSON path", "[gp][arl]") {
   };
   CHECK(error(R"J({"utilty": 3})J") == "/method/utilty: unknown key 'utilty'");
   CHECK(error(R"J({"utility": 0})J") == "/method/utility: value 0 is out of range [1, 1000000]");
-  CHECK(error(R"J({"entropy_threshold": 3.5})J") == "/method/entropy_threshold: value 3.5 is out of range [0.0, 3.0]");
-  CHECK(error(R"J({"replace_fraction": -0.1})J") == "/method/replace_fraction: value -0.1 is out of range [0.0, 1.0]");
+  CHECK(error(R"J({"entropy_threshold": 3.5})J") == "/method/entropy_threshold: value 3.5 is out of range [0, 3]");
+  CHECK(error(R"J({"replace_fraction": -0.1})J") == "/method/replace_fraction: value -0.1 is out of range [0, 1]");
   CHECK(error(R"J({"block_height": 1})J") == "/method/block_height: value 1 is out of range [2, 65]");
   CHECK(error(R"J({"max_depth": 4, "init_depth": 2, "block_height": 6})J") ==
         "/method/block_height: blocks of height 6 (depth 5) do not fit in max_depth 4");

@@ -370,7 +370,7 @@ TEST_CASE("ma parameters resolve to every default and bad ones are located", "[g
   CHECK(error(R"J({"compresion_probability": 0.2})J") ==
         "/method/compresion_probability: unknown key 'compresion_probability'");
   CHECK(error(R"J({"expansion_probability": 2})J") ==
-        "/method/expansion_probability: value 2.0 is out of range [0.0, 1.0]");
+        "/method/expansion_probability: value 2 is out of range [0, 1]");
   CHECK(error(R"J({"compression_min_depth": 0})J") == "/method/compression_min_depth: value 0 is out of range [1, 64]");
   CHECK(error(R"J({"compression_min_depth": 6})J") ==
         "/method/compression_min_depth: compression_min_depth 6 exceeds compression_max_depth 5");
@@ -378,7 +378,7 @@ TEST_CASE("ma parameters resolve to every default and bad ones are located", "[g
   CHECK(error(R"J({"max_module_arity": -1})J") == "/method/max_module_arity: value -1 is out of range [0, 255]");
   CHECK(error(R"J({"adaptive_rates": "yes"})J") == "/method/adaptive_rates: expected true or false, found a string");
   CHECK(error(R"J({"adaptive_entropy_threshold": 0})J") ==
-        "/method/adaptive_entropy_threshold: value 0.0 is out of range [0.1, 3.0]");
+        "/method/adaptive_entropy_threshold: value 0 is out of range [0.1, 3]");
   CHECK(error(R"J({"max_depth": 3})J") == "/method/init_depth: init_depth 4 exceeds max_depth 3");
 }
 
@@ -472,7 +472,7 @@ TEST_CASE("adaptive rates follow the generations and are saved with the populati
   CHECK(other.Rates().expansion == m.Rates().expansion);
   saved["rates"]["expansion"] = 2;
   CHECK_FALSE(other.Load(saved, &ds));
-  CHECK(testing::First(ds) == "/rates/expansion: value 2.0 is out of range [0.0, 1.0]");
+  CHECK(testing::First(ds) == "/rates/expansion: value 2 is out of range [0, 1]");
   saved.erase("rates");  // saved whenever the rates adapt: without them the population is damaged
   ds.clear();
   CHECK_FALSE(other.Load(saved, &ds));

@@ -138,7 +138,7 @@ TEST_CASE("bad method parameters are located by JSON path", "[gp]") {
   CHECK(error("tree", R"J({"init_depth": 9})J") == "/method/init_depth: init_depth 9 exceeds max_depth 8");
   CHECK(error("tree", R"J({"max_depth": 2})J") == "/method/init_depth: init_depth 4 exceeds max_depth 2");
   CHECK(error("tree", R"J({"crossover_probability": 1.5})J") ==
-        "/method/crossover_probability: value 1.5 is out of range [0.0, 1.0]");
+        "/method/crossover_probability: value 1.5 is out of range [0, 1]");
   CHECK(error("tree", R"J([1])J") == "/method: expected an object, found an array");
   CHECK(error("linear", R"J({"memory": 1})J") == "/method/memory: expected true or false, found a number");
   CHECK(error("linear", R"J({"max_instructions": 0})J") == "/method/max_instructions: value 0 is out of range [1, 4096]");

@@ -115,13 +115,13 @@ TEST_CASE("bad world files give located errors", "[sim][files]") {
   CHECK(FirstError(R"({"kgp": "world/1", "objects": [{"type": "lamp", "pos": [1, 2], "size": [3, 4]}]})") ==
         "w.json: /objects/0/size: 'size' does not apply to a lamp");
   CHECK(FirstError(R"({"kgp": "world/1", "objects": [{"type": "box", "pos": [100, 100], "mass": -1}]})") ==
-        "w.json: /objects/0/mass: value -1.0 is out of range [0.1, 1000000.0]");
+        "w.json: /objects/0/mass: value -1 is out of range [0.1, 1000000]");
   CHECK(FirstError(R"({"kgp": "world/1", "robots": [{"pos": [5, 500]}]})") ==
         "w.json: /robots/0/pos: the robot does not fit inside the arena there");
   CHECK(FirstError(R"({"kgp": "world/1", "khepera": {"max_command": 200}})") ==
-        "w.json: /khepera/max_command: value 200.0 is out of range [1.0, 127.0]");
+        "w.json: /khepera/max_command: value 200 is out of range [1, 127]");
   CHECK(FirstError(R"({"kgp": "world/1", "khepera": {"max_acceleration": -1}})") ==
-        "w.json: /khepera/max_acceleration: value -1.0 is out of range [0.0, 1000000.0]");
+        "w.json: /khepera/max_acceleration: value -1 is out of range [0, 1000000]");
   CHECK(FirstError(R"({"kgp": "world/1", "substeps": 1.5})") ==
         "w.json: /substeps: expected an integer, found a fraction");
   CHECK(FirstError("[1, 2]") == "w.json: /: expected an object, found an array");

@@ -34,11 +34,6 @@ using ParseIndividual = std::function<bool(const std::string& text, base::Diagno
 bool ReadPopulation(base::ObjectReader* reader, std::string_view method, const ParseIndividual& parse,
                     base::Diagnostics* errors);
 
-/// Appends the diagnostics of the text held by the JSON string at `path` to *errors,
-/// re-addressed to that path with their line and column moved into the message ("line 2,
-/// column 5: ..."): the position is inside the string, not the JSON file.
-void AddressTextErrors(const base::Diagnostics& textErrors, const std::string& path, base::Diagnostics* errors);
-
 /// What a method saves beside its population (linear GP's "registers", MA's "rates", ARL's
 /// function set), read with the population all or nothing.
 struct SavedKeys {
