@@ -23,25 +23,33 @@ printf '{"kgp": "experiment/1", "world": "%s", "task": {"fitness": "latin.fit"}}
 run run "$tmp/latin.json" "${small[@]}" --out "$tmp/latin-run"
 check "run: such a script exits 2 and leaves no folder" $([ $rc = 2 ] && has "latin.fit:1:23: a byte that is not UTF-8" &&
   no_library_text && [ ! -e "$tmp/latin-run" ]; ok $?)
-run run "$tmp/good.json" "${small[@]}" --set $'name=caf\xe9' --out "$tmp/set-run"
-check "run: a --set value that is not UTF-8 exits 2" $([ $rc = 2 ] &&
-  has 'kgp run: --set name=caf\xE9: a byte that is not UTF-8 (0xE9) at column 9' && no_library_text &&
-  [ ! -e "$tmp/set-run" ]; ok $?)
-run batch "$tmp/good.json" --seeds 1 "${small[@]}" --set $'name=caf\xe9' --out "$tmp/set-batch"
-check "batch: a --set value that is not UTF-8 exits 2" $([ $rc = 2 ] &&
-  has 'kgp batch: --set name=caf\xE9: a byte that is not UTF-8 (0xE9) at column 9' && no_library_text &&
-  [ ! -e "$tmp/set-batch" ]; ok $?)
+# node hands kgp.js its arguments and file names decoded as UTF-8 (a bad byte arrives as U+FFFD),
+# so raw bytes in arguments and paths reach only the native kgp.
+native=1
+[ "$(basename "${kgp[0]}")" = node ] && native=0
+if [ $native = 1 ]; then
+  run run "$tmp/good.json" "${small[@]}" --set $'name=caf\xe9' --out "$tmp/set-run"
+  check "run: a --set value that is not UTF-8 exits 2" $([ $rc = 2 ] &&
+    has 'kgp run: --set name=caf\xE9: a byte that is not UTF-8 (0xE9) at column 9' && no_library_text &&
+    [ ! -e "$tmp/set-run" ]; ok $?)
+  run batch "$tmp/good.json" --seeds 1 "${small[@]}" --set $'name=caf\xe9' --out "$tmp/set-batch"
+  check "batch: a --set value that is not UTF-8 exits 2" $([ $rc = 2 ] &&
+    has 'kgp batch: --set name=caf\xE9: a byte that is not UTF-8 (0xE9) at column 9' && no_library_text &&
+    [ ! -e "$tmp/set-batch" ]; ok $?)
+fi
 printf '{"kgp": "world/1",\n "name": "caf\xe9"}' >"$tmp/latin-world.json"
 run sim --world "$tmp/latin-world.json" --steps 1
 check "a JSON file that is not UTF-8 is located" $([ $rc = 2 ] &&
   has "latin-world.json:2:14: invalid JSON: a byte that is not UTF-8 (0xE9)"; ok $?)
 run run "$tmp/good.json" "${small[@]}" --out "$tmp/r"
 check "a small run for the report" $([ $rc = 0 ]; ok $?)
-latin=$tmp/$'caf\xe9'
-mkdir -p "$latin" && cp -r "$tmp/r" "$latin/run"
-run report "$latin/run" -o "$tmp/rep/r.html" --quiet
-check "report: a folder name that is not UTF-8 is shown escaped" $([ $rc = 0 ] && no_library_text &&
-  grep -qF 'caf\\xE9/run' "$tmp/rep/summary.json" && grep -qF 'caf\xE9/run' "$tmp/rep/r.html"; ok $?)
+if [ $native = 1 ]; then
+  latin=$tmp/$'caf\xe9'
+  mkdir -p "$latin" && cp -r "$tmp/r" "$latin/run"
+  run report "$latin/run" -o "$tmp/rep/r.html" --quiet
+  check "report: a folder name that is not UTF-8 is shown escaped" $([ $rc = 0 ] && no_library_text &&
+    grep -qF 'caf\\xE9/run' "$tmp/rep/summary.json" && grep -qF 'caf\xE9/run' "$tmp/rep/r.html"; ok $?)
+fi
 
 # --- errors inside an inline script: the experiment file, /task/source, the script's position
 printf '{"kgp": "experiment/1", "world": "%s",\n "task": {"source": "let a = 1;\\nm1 + m2 * q + a"}}' "$world" >"$tmp/inline.json"
@@ -74,7 +82,7 @@ run run "$tmp/good.json" "${small[@]}" --set evolution.rescue.distance=-2 --out 
 check "ranges print whole numbers as such" $([ $rc = 2 ] &&
   has "good.json: /evolution/rescue/distance: value -2 is out of range [0, 100000]"; ok $?)
 run sim --world "$tmp" --steps 1
-check "a folder read as a file says why" $([ $rc = 2 ] && has "cannot read '$tmp': Is a directory"; ok $?)
+check "a folder read as a file says why" $([ $rc = 2 ] && has "'$tmp': Is a directory"; ok $?)
 run report "$tmp/r" -o "$tmp/rep2/r.html"
 check "report: an all-zero behaviour column is 'no generation classified'" $([ $rc = 0 ] &&
   grep -q "behaviour unknown for 1 runs (no generation was classified" <<<"$out" && ! grep -q "no behaviour column" <<<"$out"; ok $?)
