@@ -33,15 +33,26 @@ endif()
 # The viewer's logic (no window): its own binary, since it links Dear ImGui.
 if(KGP_BUILD_VIEWER)
   file(GLOB KGP_VIEWER_TEST_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
+  list(FILTER KGP_VIEWER_TEST_SOURCES EXCLUDE REGEX "_fuzz\\.cpp$")
   add_executable(kgp_viewer_tests catch_main.cpp ${KGP_VIEWER_TEST_SOURCES})
-  target_link_libraries(kgp_viewer_tests PRIVATE kgp_viewer)
-  target_compile_definitions(kgp_viewer_tests PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_compile_options(kgp_viewer_tests PRIVATE ${KGP_WARNINGS})
+  # Bad and randomly edited files, experiments and scripts fed to the viewer (viewer/open_fuzz.cpp).
+  add_executable(kgp_viewer_fuzz catch_main.cpp viewer/open_fuzz.cpp)
+  foreach(t kgp_viewer_tests kgp_viewer_fuzz)
+    target_link_libraries(${t} PRIVATE kgp_viewer)
+    target_compile_definitions(${t} PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_options(${t} PRIVATE ${KGP_WARNINGS})
+  endforeach()
   if(EMSCRIPTEN)
     target_link_options(kgp_viewer_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1)
     add_test(NAME wasm.kgp_viewer_tests COMMAND node --no-experimental-fetch $<TARGET_FILE:kgp_viewer_tests> --warn NoAssertions)
+    # The web app's stack (Emscripten's default), checked on every call, and at most 1 GB of memory.
+    target_link_options(kgp_viewer_fuzz PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1
+                        -sMAXIMUM_MEMORY=1073741824 -sSTACK_OVERFLOW_CHECK=2)
+    add_test(NAME wasm.viewer_open_fuzz COMMAND node --no-experimental-fetch $<TARGET_FILE:kgp_viewer_fuzz>)
+    set_tests_properties(wasm.viewer_open_fuzz PROPERTIES TIMEOUT 600)
   else()
     add_test(NAME native.kgp_viewer_tests COMMAND kgp_viewer_tests --warn NoAssertions)
+    add_test(NAME native.viewer_open_fuzz COMMAND kgp_viewer_fuzz)
   endif()
 endif()
 
@@ -50,9 +61,17 @@ endif()
 set(KGP_NATIVE_KGP "${CMAKE_SOURCE_DIR}/build/native/kgp" CACHE FILEPATH
     "A native kgp the browser tests compare with (the WebAssembly kgp under node if missing)")
 if(EMSCRIPTEN AND KGP_BUILD_VIEWER)
-  add_test(NAME web.browser COMMAND node --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/web/)
+  file(GLOB KGP_BROWSER_TESTS CONFIGURE_DEPENDS web/*.test.mjs)
+  list(FILTER KGP_BROWSER_TESTS EXCLUDE REGEX "_fuzz\\.test\\.mjs$")
+  add_test(NAME web.browser COMMAND node --test --test-concurrency=1 ${KGP_BROWSER_TESTS})
   set_tests_properties(web.browser PROPERTIES TIMEOUT 900 ENVIRONMENT
     "KGP_WEB_DIR=${CMAKE_BINARY_DIR}/app;KGP_NATIVE_KGP=${KGP_NATIVE_KGP};KGP_WASM_KGP=$<TARGET_FILE:kgp>;KGP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+# The share-link decoder (web/share_link.js) fuzzed under node: no browser or build involved.
+find_program(KGP_NODE node)
+if(KGP_NODE)
+  add_test(NAME web.share_link_fuzz COMMAND ${KGP_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/share_link_fuzz.test.mjs)
+  set_tests_properties(web.share_link_fuzz PROPERTIES ENVIRONMENT "KGP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
 if(TARGET kgp-gui)
   add_test(NAME gui.smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/kgp_gui_smoke.sh ${CMAKE_SOURCE_DIR}

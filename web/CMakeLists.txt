@@ -12,7 +12,7 @@ set_target_properties(kgp-web PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${KGP_WEB_DIR
                       LINK_DEPENDS "${KGP_WEB_ASSETS}")
 
 # The page and its glue, copied beside the build output.
-set(KGP_WEB_PAGE_FILES index.html kgp.js)
+set(KGP_WEB_PAGE_FILES index.html kgp.js share_link.js)
 set(KGP_WEB_PAGE_OUTPUTS "")
 foreach(f ${KGP_WEB_PAGE_FILES})
   add_custom_command(OUTPUT "${KGP_WEB_DIR}/${f}"

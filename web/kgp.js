@@ -1,21 +1,61 @@
 // Glue between the page and the WebAssembly viewer (kgp-web.js):
 //  - workarounds for Emscripten 3.1.6's GLFW: high-DPI canvas sizing, clipboard, touch input,
 //    Backspace/Tab kept for the page's own text fields, no accidental fullscreen;
-//  - share links (#v1. + base64url(deflate-raw(JSON))), file upload and download;
+//  - share links (web/share_link.js), opening files (upload or drop) and downloads;
 //  - an HTML mirror of the key numbers for screen readers;
 //  - the test API on window.kgp (see docs/viewer.md).
+// Text goes to the viewer as bytes in its heap with a length (never through ccall's strings,
+// which are copied onto the 5 MB stack): bad text is refused by the viewer with a message.
 'use strict';
 
 (function () {
   const canvas = document.getElementById('canvas');
-  const LINK_PREFIX = '#v1.';
   const LONG_LINK = 2000;
+  const shareLink = window.kgpShareLink;
   let runtimeReady = false;
   let resolveReady, rejectReady;
   const ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
 
-  const call = (name, ret, types, args) => Module.ccall(name, ret, types || [], args || []);
+  // The last resort, for a failure inside the WebAssembly module (a bug): say so on the page,
+  // since the viewer may no longer draw.
+  function stopped(what) {
+    const box = document.getElementById('stopped');
+    document.getElementById('stopped-what').textContent = String(what && what.message ? what.message : what);
+    box.hidden = false;
+  }
+  function call(name, ret, types, args) {
+    try {
+      return Module.ccall(name, ret, types || [], args || []);
+    } catch (e) {
+      stopped(typeof e === 'number' ? 'an uncaught C++ exception' : e);
+      throw e;
+    }
+  }
+
+  // Calls `name` with each of `texts` (a string, sent as UTF-8, or bytes: a Uint8Array or an
+  // ArrayBuffer) as a pointer and a length, then `numbers`.
+  const encoder = new TextEncoder();
+  function callWithText(name, ret, texts, numbers = []) {
+    const pointers = [];
+    try {
+      const args = [];
+      for (const t of texts) {
+        const bytes = t instanceof Uint8Array ? t : t instanceof ArrayBuffer ? new Uint8Array(t) : encoder.encode(String(t));
+        const at = Module._malloc(Math.max(1, bytes.length));
+        if (!at) throw new Error(`no memory for ${bytes.length} bytes`);
+        pointers.push(at);
+        Module.HEAPU8.set(bytes, at);  // after the malloc, which may have grown the heap
+        args.push(at, bytes.length);
+      }
+      args.push(...numbers);
+      return call(name, ret, args.map(() => 'number'), args);
+    } finally {
+      for (const at of pointers) Module._free(at);
+    }
+  }
   const json = (name, types, args) => JSON.parse(call(name, 'string', types, args));
+  const jsonWithText = (name, texts) => JSON.parse(callWithText(name, 'string', texts));
+  const notify = (message, error) => callWithText('kgp_notify', null, [message], [error ? 1 : 0]);
 
   // --- Emscripten module --------------------------------------------------------------------
   window.Module = {
@@ -23,37 +63,8 @@
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
     setStatus: (text) => { const el = document.getElementById('loading'); if (el && text) el.textContent = text; },
-    onAbort: (what) => { document.getElementById('loading').textContent = 'The viewer stopped: ' + what; rejectReady(what); },
+    onAbort: (what) => { stopped(what); rejectReady(what); },
   };
-
-  // --- Share links --------------------------------------------------------------------------
-  async function pipe(bytes, stream) {
-    const out = new Blob([bytes]).stream().pipeThrough(stream);
-    return new Uint8Array(await new Response(out).arrayBuffer());
-  }
-  function toBase64Url(bytes) {
-    let s = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
-    return btoa(s).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
-  }
-  function fromBase64Url(text) {
-    const s = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
-    const bytes = new Uint8Array(s.length);
-    for (let i = 0; i < s.length; ++i) bytes[i] = s.charCodeAt(i);
-    return bytes;
-  }
-  async function encodeLink(experimentJson) {
-    const compact = JSON.stringify(JSON.parse(experimentJson));
-    const packed = await pipe(new TextEncoder().encode(compact), new CompressionStream('deflate-raw'));
-    const url = new URL(window.location.href);
-    url.hash = LINK_PREFIX.slice(1) + toBase64Url(packed);
-    return url.toString();
-  }
-  async function decodeHash(hash) {
-    if (!hash.startsWith(LINK_PREFIX)) return null;
-    const bytes = await pipe(fromBase64Url(hash.slice(LINK_PREFIX.length)), new DecompressionStream('deflate-raw'));
-    return new TextDecoder().decode(bytes);
-  }
 
   function download(name, contents) {
     const a = document.createElement('a');
@@ -85,16 +96,38 @@
     if (navigator.clipboard && window.isSecureContext) navigator.clipboard.writeText(text).catch(() => {});
   }
 
-  // --- The shell's callbacks (web/main.cpp calls these) ---------------------------------------
+  // --- Files: the Open... button's upload, or a file dropped onto the page ------------------
+  // At most one byte more than the viewer takes is read, so that it can refuse a longer file.
+  async function openUpload(file) {
+    let bytes;
+    try {
+      bytes = new Uint8Array(await file.slice(0, call('kgp_max_open_bytes', 'number') + 1).arrayBuffer());
+    } catch (e) {
+      notify(`${file.name} did not open: it cannot be read (${e.message})`, true);
+      return;
+    }
+    api.openFile(file.name, bytes);  // a refusal shows its own message
+  }
   const fileInput = document.getElementById('open-file');
-  fileInput.addEventListener('change', async () => {
+  fileInput.addEventListener('change', () => {
     const file = fileInput.files[0];
     fileInput.value = '';
-    if (!file) return;
-    const result = api.openFile(file.name, await file.text());
-    if (!result.ok) call('kgp_notify', null, ['string', 'number'], [result.errors.join('; '), 1]);
+    if (file) openUpload(file);
   });
+  const dropsFiles = (e) => e.dataTransfer && Array.from(e.dataTransfer.types || []).includes('Files');
+  window.addEventListener('dragover', (e) => {
+    if (!dropsFiles(e)) return;
+    e.preventDefault();  // else the browser leaves the app to show the file
+    e.dataTransfer.dropEffect = 'copy';
+  }, true);
+  window.addEventListener('drop', (e) => {
+    if (!dropsFiles(e)) return;
+    e.preventDefault();
+    e.stopImmediatePropagation();
+    if (runtimeReady && e.dataTransfer.files.length > 0) openUpload(e.dataTransfer.files[0]);
+  }, true);
 
+  // --- The shell's callbacks (web/main.cpp calls these) ---------------------------------------
   window.kgpShell = {
     started() {
       runtimeReady = true;
@@ -108,7 +141,7 @@
     saveFile: download,
     openFile: () => fileInput.click(),
     shareLink: (experimentJson) => {
-      encodeLink(experimentJson).then((link) => {
+      shareLink.encode(experimentJson, window.location.href).then((link) => {
         history.replaceState(null, '', link);
         showShare(link, experimentJson);
       });
@@ -116,18 +149,16 @@
     copy: copyText,
   };
 
+  // A link that does not open, or whose experiment does not load, says why in the app (the
+  // viewer's own message for the latter); the default experiment stays.
   async function openFromHash() {
-    if (!window.location.hash.startsWith(LINK_PREFIX)) return;
-    let text;
-    try {
-      text = await decodeHash(window.location.hash);
-    } catch (e) {
-      call('kgp_notify', null, ['string', 'number'], ['This link is damaged: ' + e.message, 1]);
+    const link = await shareLink.decode(window.location.hash);
+    if (!link.ok) {
+      if (link.code !== 'none') notify(`This share link does not open:\n${link.message[0].toUpperCase()}${link.message.slice(1)}.`, true);
       return;
     }
-    const result = api.loadExperiment(text);
-    if (!result.ok) call('kgp_notify', null, ['string', 'number'], ['The shared experiment did not load: ' + result.errors.join('; '), 1]);
-    else if (result.warnings.length) console.warn('shared experiment:', result.warnings.join('; '));
+    const result = api.loadExperiment(link.text);
+    if (result.ok && result.warnings.length) console.warn('shared experiment:', result.warnings.join('; '));
   }
 
   // --- High-DPI sizing ------------------------------------------------------------------------
@@ -169,7 +200,7 @@
   window.addEventListener('paste', (e) => {
     if (!runtimeReady || forPage(e)) return;
     const text = e.clipboardData && e.clipboardData.getData('text/plain');
-    if (text) call('kgp_set_clipboard', null, ['string'], [text]);
+    if (text) callWithText('kgp_set_clipboard', null, [text]);
   }, true);
 
   // --- HTML mirror for screen readers -------------------------------------------------------
@@ -189,10 +220,11 @@
     state: () => json('kgp_state'),
     loadExperiment: (experiment) => {
       const text = typeof experiment === 'string' ? experiment : JSON.stringify(experiment);
-      return json('kgp_load_experiment', ['string'], [text]);
+      return jsonWithText('kgp_load_experiment', [text]);
     },
-    // An experiment to run, or results to browse (a stats.csv, a report's summary.json): {ok, errors, warnings}.
-    openFile: (name, text) => json('kgp_open_file', ['string', 'string'], [name, text]),
+    // An experiment to run, or results to browse (a stats.csv, a report's summary.json), as
+    // text or bytes: {ok, errors, warnings}.
+    openFile: (name, text) => jsonWithText('kgp_open_file', [String(name), text]),
     results: () => json('kgp_results_state'),
     start: () => call('kgp_start'),
     pause: () => call('kgp_pause'),
@@ -202,7 +234,7 @@
     compare: (on = true) => call('kgp_set_compare', null, ['number'], [on ? 1 : 0]),
     compareState: () => json('kgp_compare_state'),
     watchBest: () => call('kgp_watch_best'),
-    setFitness: (source) => json('kgp_set_fitness', ['string'], [source]),
+    setFitness: (source) => jsonWithText('kgp_set_fitness', [source]),
     runGenerations: (n) => new Promise((resolve) => {
       call('kgp_run_generations', null, ['number'], [n]);
       const poll = () => (call('kgp_busy', 'number') ? requestAnimationFrame(poll) : resolve(api.state()));
@@ -211,7 +243,7 @@
     statsCsv: () => call('kgp_stats_csv', 'string'),
     experimentJson: () => call('kgp_experiment_json', 'string'),
     bestControllerJson: () => call('kgp_best_controller_json', 'string'),
-    shareLink: () => encodeLink(api.experimentJson()),
+    shareLink: () => shareLink.encode(api.experimentJson(), window.location.href),
     // Where world point (x, y) mm appears, in CSS pixels of the page (for pointer automation).
     worldToClient: (x, y) => {
       const p = json('kgp_world_to_screen', ['number', 'number'], [x, y]);

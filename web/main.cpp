@@ -29,7 +29,8 @@ const char* Reply(std::string s) {
 // Packaged assets live under /assets (--preload-file); experiments name worlds relative to
 // their own folder, which the FileReader sees as ordinary paths.
 constexpr const char* kPresetFolder = "/assets/experiments";
-constexpr const char* kSharedFile = "/assets/experiments/shared.json";
+// A share link's experiment, as the viewer names it in messages ("share link: /seed: ...").
+constexpr const char* kSharedFile = "/assets/experiments/share link";
 
 EM_JS(void, JsSaveFile, (const char* name, const char* contents), {
   window.kgpShell.saveFile(UTF8ToString(name), UTF8ToString(contents));
@@ -62,12 +63,10 @@ void Frame() {
   kgp::shell::EndFrame(gWindow, gApp->WantsRender());
 }
 
-// {ok, errors: ["file: place: message", ...], warnings: [...]}
-const char* LoadReply(bool ok, const std::string& file, const kgp::base::Diagnostics& ds) {
-  kgp::base::Json errors = kgp::base::Json::array(), warnings = kgp::base::Json::array();
-  for (const kgp::base::Diagnostic& d : ds)
-    (d.severity == kgp::base::Severity::kError ? errors : warnings).push_back(kgp::base::FormatDiagnostic(file, d));
-  return Reply(kgp::base::Json({{"ok", ok}, {"errors", errors}, {"warnings", warnings}}).dump());
+// Text handed over by web/kgp.js: bytes in the heap with their length (so NUL bytes and
+// bytes that are not UTF-8 reach the viewer, which refuses them with a message).
+std::string Text(const char* bytes, int length) {
+  return bytes && length > 0 ? std::string(bytes, static_cast<std::size_t>(length)) : std::string();
 }
 
 }  // namespace
@@ -98,32 +97,35 @@ EMSCRIPTEN_KEEPALIVE const char* kgp_compare_state() { return Reply(gApp->Compar
 EMSCRIPTEN_KEEPALIVE const char* kgp_stats_csv() { return Reply(gApp->StatsCsv()); }
 EMSCRIPTEN_KEEPALIVE const char* kgp_experiment_json() { return Reply(gApp->ExperimentJson()); }
 EMSCRIPTEN_KEEPALIVE const char* kgp_best_controller_json() { return Reply(gApp->BestControllerJson()); }
-EMSCRIPTEN_KEEPALIVE void kgp_notify(const char* message, int error) { gApp->Notify(message, error != 0); }
-EMSCRIPTEN_KEEPALIVE void kgp_set_clipboard(const char* text) { gClipboard = text; }
+EMSCRIPTEN_KEEPALIVE void kgp_notify(const char* message, int length, int error) {
+  gApp->Notify(Text(message, length), error != 0);
+}
+EMSCRIPTEN_KEEPALIVE void kgp_set_clipboard(const char* text, int length) { gClipboard = Text(text, length); }
+// The longest file kgp_open_file takes (the page reads no more of a file than one byte past it).
+EMSCRIPTEN_KEEPALIVE double kgp_max_open_bytes() { return static_cast<double>(kgp::viewer::kMaxOpenBytes); }
 
-EMSCRIPTEN_KEEPALIVE const char* kgp_load_experiment(const char* json) {
+// An experiment (a share link's, or the test API's): {ok, errors, warnings}.
+EMSCRIPTEN_KEEPALIVE const char* kgp_load_experiment(const char* json, int length) {
   kgp::base::Diagnostics ds;
-  bool ok = gApp->LoadExperimentText(json, kSharedFile, &ds);
-  return LoadReply(ok, "experiment", ds);
+  bool ok = gApp->LoadExperimentText(Text(json, length), kSharedFile, &ds);
+  return Reply(kgp::viewer::LoadResultJson(ok, "experiment", ds));
 }
 
 // A file the user opened: an experiment, a stats.csv or a summary.json (App::OpenText).
-EMSCRIPTEN_KEEPALIVE const char* kgp_open_file(const char* name, const char* text) {
+EMSCRIPTEN_KEEPALIVE const char* kgp_open_file(const char* name, int nameLength, const char* text, int length) {
   kgp::base::Diagnostics ds;
-  bool ok = gApp->OpenText(text, name, &ds);
-  return LoadReply(ok, name, ds);
+  const std::string file = Text(name, nameLength);
+  bool ok = gApp->OpenText(Text(text, length), file, &ds);
+  return Reply(kgp::viewer::LoadResultJson(ok, file, ds));
 }
 
 EMSCRIPTEN_KEEPALIVE const char* kgp_results_state() { return Reply(gApp->ResultsStateJson()); }
 
-// Replaces the running evolution's fitness script: {ok, errors: ["line:col: message", ...]}.
-EMSCRIPTEN_KEEPALIVE const char* kgp_set_fitness(const char* source) {
+// Replaces the running evolution's fitness script: {ok, errors: ["fitness:line:col: message", ...], warnings}.
+EMSCRIPTEN_KEEPALIVE const char* kgp_set_fitness(const char* source, int length) {
   kgp::base::Diagnostics ds;
-  bool ok = gApp->ApplyFitness(source, &ds);
-  kgp::base::Json errors = kgp::base::Json::array();
-  for (const kgp::base::Diagnostic& d : ds)
-    if (d.severity == kgp::base::Severity::kError) errors.push_back(kgp::base::FormatDiagnostic("fitness", d));
-  return Reply(kgp::base::Json({{"ok", ok}, {"errors", errors}}).dump());
+  bool ok = gApp->ApplyFitness(Text(source, length), &ds);
+  return Reply(kgp::viewer::LoadResultJson(ok, "fitness", ds));
 }
 
 // Where world point (x, y) mm is drawn, in canvas device pixels: {x, y, visible}.

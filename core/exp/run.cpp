@@ -1,5 +1,7 @@
 #include "core/exp/run.h"
 
+#include <algorithm>
+
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
@@ -8,8 +10,13 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
   run->def_ = def;
   base::Diagnostics scriptErrors;
   if (!fitness::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
+    // Errors without a line are about the params the experiment overrides (the script itself
+    // compiled): they are at /task/params.
+    const bool inScript = std::any_of(scriptErrors.begin(), scriptErrors.end(),
+                                      [](const base::Diagnostic& d) { return d.line > 0; });
     for (base::Diagnostic& d : scriptErrors) {
-      d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
+      if (inScript) d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
+      else d.path = "/task/params";
       errors->push_back(d);
     }
     return nullptr;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 #include "core/base/det_math.h"
 #include "core/base/json.h"
@@ -24,7 +25,61 @@ constexpr int kChunkSteps = 64;              // control steps between clock chec
 constexpr double kTurboRenderInterval = 0.25;  // turbo redraws at most this often (and on input) ...
 constexpr double kTurboRenderShare = 0.10;     // ... and less often if drawing would take more of the time
 
+constexpr std::size_t kMaxMessageBytes = 4096;  // of a status message (a long one is cut)
+constexpr int kShownErrors = 6;                 // errors of a refused load listed in its message
+constexpr std::size_t kMaxEditorBytes = std::size_t{1} << 20;  // a refused script shown in the editor
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+
+std::string BaseName(const std::string& file) { return file.substr(file.find_last_of('/') + 1); }
+
+// DumpJson for documents that hold text from outside (messages, file names): bytes that are
+// not UTF-8 become U+FFFD instead of making nlohmann throw.
+std::string DumpAnyJson(const base::Json& value) {
+  return value.dump(2, ' ', false, base::Json::error_handler_t::replace) + "\n";
+}
+
+// The length of the well-formed UTF-8 sequence (RFC 3629: shortest form, no surrogates,
+// nothing above U+10FFFF) at the start of `s`, or 0 if there is none.
+std::size_t Utf8SequenceLength(std::string_view s) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char c = byte(0);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+  if (n == 0 || s.size() < n || byte(1) < lo || byte(1) > hi) return 0;
+  for (std::size_t i = 2; i < n; ++i)
+    if ((byte(i) & 0xC0) != 0x80) return 0;
+  return n;
+}
+
 }  // namespace
+
+bool CheckText(std::string_view text, base::Diagnostics* errors) {
+  int line = 0, column = 0;
+  if (text.size() > kMaxOpenBytes) {
+    base::LineColumnAt(text, kMaxOpenBytes, &line, &column);
+    errors->push_back(base::TextError(line, column, "too long: the viewer reads at most " +
+                                                        std::to_string(kMaxOpenBytes >> 20) + " MB (it is passed here)"));
+    return false;
+  }
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = text[i] == '\0' ? 0 : Utf8SequenceLength(text.substr(i));
+    if (n > 0) {
+      i += n;
+      continue;
+    }
+    char hex[4];
+    std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned char>(text[i]));
+    const std::string what = text[i] == '\0' ? "a NUL byte" : std::string("byte 0x") + hex + ", which is not UTF-8";
+    base::LineColumnAt(text, i, &line, &column);
+    errors->push_back(base::TextError(line, column, "not text: " + what + " (is it a binary file?)"));
+    return false;
+  }
+  return true;
+}
 
 App::App(Host host) : impl_(std::make_unique<Impl>()), main_(std::make_unique<Session>()) {
   impl_->host = std::move(host);
@@ -39,12 +94,11 @@ App::~App() = default;
 bool App::LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
   exp::ExperimentDef def;
   base::Diagnostics ds;
-  if (!exp::LoadExperiment(text, file, impl_->host.readFile, {}, &def, &ds, base::UnknownKeys::kWarning) ||
+  if (!CheckText(text, &ds) ||
+      !exp::LoadExperiment(text, file, impl_->host.readFile, {}, &def, &ds, base::UnknownKeys::kWarning) ||
       !main_->Load(def, &ds)) {
-    errors->insert(errors->end(), ds.begin(), ds.end());
     impl_->loadDiagnostics = ds;
-    Notify("The experiment did not load: " + (ds.empty() ? std::string("unknown error") : ds.front().message), true);
-    return false;
+    return Refuse("The experiment did not load:", file, ds, errors);
   }
   errors->insert(errors->end(), ds.begin(), ds.end());  // warnings (unknown keys)
   impl_->loadDiagnostics = ds;
@@ -66,20 +120,40 @@ bool App::LoadPreset(const std::string& name) {
 }
 
 bool App::OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
+  if (text.compare(0, kByteOrderMark.size(), kByteOrderMark) == 0)
+    return OpenText(text.substr(kByteOrderMark.size()), file, errors);
+  const std::string refused = BaseName(file) + " did not open:";
+  base::Diagnostics ds;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) ds.push_back(base::TextError(1, 1, "the file is empty"));
+  if (!ds.empty() || !CheckText(text, &ds)) return Refuse(refused, file, ds, errors);
   base::Json parsed;
   const ResultsKind kind = SniffResults(text, &parsed);
   if (kind == ResultsKind::kNone) return LoadExperimentText(text, file, errors);
   auto results = std::make_unique<Results>();
-  base::Diagnostics ds;
-  if (!results->Load(kind, text, parsed, file, &ds)) {
-    errors->insert(errors->end(), ds.begin(), ds.end());
-    Notify(base::FormatDiagnostic(file, ds.front()), true);
-    return false;
-  }
+  if (!results->Load(kind, text, parsed, file, &ds)) return Refuse(refused, file, ds, errors);
   impl_->results = std::move(results);
   impl_->resultsOpen = impl_->resultsFocus = true;
   Notify("Opened " + file + " in the Results window (the run goes on behind it)");
   return true;
+}
+
+bool App::Refuse(const std::string& headline, const std::string& file, const base::Diagnostics& ds,
+                 base::Diagnostics* errors) {
+  errors->insert(errors->end(), ds.begin(), ds.end());
+  std::string text = headline;
+  int count = 0;
+  for (const base::Diagnostic& d : ds)
+    if (d.severity == base::Severity::kError && ++count <= kShownErrors) text += "\n" + base::FormatDiagnostic(BaseName(file), d);
+  if (count > kShownErrors) text += "\n... and " + std::to_string(count - kShownErrors) + " more";
+  Notify(text, true);
+  return false;
+}
+
+std::string LoadResultJson(bool ok, const std::string& file, const base::Diagnostics& diagnostics) {
+  base::Json errors = base::Json::array(), warnings = base::Json::array();
+  for (const base::Diagnostic& d : diagnostics)
+    (d.severity == base::Severity::kError ? errors : warnings).push_back(base::FormatDiagnostic(file, d));
+  return DumpAnyJson({{"ok", ok}, {"errors", errors}, {"warnings", warnings}});
 }
 
 std::string App::ResultsStateJson() const {
@@ -170,20 +244,36 @@ std::string App::CompareStateJson() const {
 void App::WatchBest() { StartWatch(*this, *impl_); }
 
 bool App::ApplyFitness(const std::string& source, base::Diagnostics* diagnostics) {
-  if (!main_->SetFitnessSource(source, diagnostics)) return false;
-  for (auto& c : impl_->compareRuns) {
+  Impl& m = *impl_;
+  base::Diagnostics ds;
+  if (!CheckText(source, &ds) || !main_->SetFitnessSource(source, &ds)) {
+    diagnostics->insert(diagnostics->end(), ds.begin(), ds.end());
+    if (source.size() <= kMaxEditorBytes) m.fitnessText = source;  // the editor shows what did not apply
+    m.fitnessDiagnostics = ds;
+    m.fitnessCompiles = false;
+    const base::Diagnostic* first = ds.empty() ? nullptr : &ds.front();
+    Notify("The new script was not applied:" + (first ? "\n" + base::FormatDiagnostic("fitness", *first) : std::string()),
+           true);
+    return false;
+  }
+  for (auto& c : m.compareRuns) {
     base::Diagnostics ignored;
     c->session.SetFitnessSource(source, &ignored);
   }
-  impl_->appliedFitness = impl_->fitnessText = source;
-  impl_->draft = exp::ResolvedExperimentJson(main_->Document());
+  m.appliedFitness = m.fitnessText = source;
+  m.fitnessDiagnostics = ds;  // warnings
+  m.fitnessCompiles = true;
+  m.draft = exp::ResolvedExperimentJson(main_->Document());
   Notify("The new fitness function is in force from the next step");
   return true;
 }
 
 void App::Notify(const std::string& message, bool error) {
-  impl_->status = message;
+  std::size_t keep = std::min(message.size(), kMaxMessageBytes);
+  while (keep > 0 && keep < message.size() && (static_cast<unsigned char>(message[keep]) & 0xC0) == 0x80) --keep;
+  impl_->status = message.substr(0, keep) + (keep < message.size() ? " ..." : "");
   impl_->statusError = error;
+  impl_->messageOpen = impl_->messageFocus = error;
 }
 
 std::string App::StatsCsv() const { return main_->Run().StatsCsv(); }
@@ -212,6 +302,8 @@ AppState App::State() const {
   s.experiment = run.Experiment().name;
   s.fps = impl_->fps;
   s.stepsPerSecond = impl_->stepsPerSecond;
+  s.message = impl_->status;
+  s.messageError = impl_->statusError;
   return s;
 }
 
@@ -230,8 +322,9 @@ std::string App::StateJson() const {
   base::Json j = {{"generation", s.generation}, {"bestFitness", s.bestFitness}, {"avgFitness", s.avgFitness},
                   {"entropy", s.entropy},       {"running", s.running},         {"method", s.method},
                   {"experiment", s.experiment}, {"fps", s.fps},                 {"stepsPerSecond", s.stepsPerSecond},
+                  {"message", {{"text", s.message}, {"error", s.messageError}}},
                   {"robots", robots},           {"objects", objects}};
-  return base::DumpJson(j);
+  return DumpAnyJson(j);
 }
 
 // [SECTION] Frame ---------------------------------------------------------------------------------
@@ -255,6 +348,7 @@ void App::Frame() {
   DrawInspector(*this, m);
   if (m.watch) DrawWatch(*this, m, dt);
   if (m.results && m.resultsOpen) DrawResultsWindow(m);
+  DrawMessage(m);
   m.applyLayout = false;
 }
 

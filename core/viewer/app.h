@@ -10,6 +10,7 @@
 #ifndef KGP_VIEWER_APP_H
 #define KGP_VIEWER_APP_H
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -42,6 +43,10 @@ struct Host {
   std::string platform = "web";  ///< shown in the About line ("web" or "desktop")
 };
 
+/// The largest text the viewer opens (a file, a shared experiment, ...); a longer one is
+/// refused before it is parsed.
+inline constexpr std::size_t kMaxOpenBytes = std::size_t{16} << 20;
+
 /// Speed settings (ORDER: kSpeedNames in app.cpp).
 enum class Speed { kRealTime, kTimes10, kTimes100, kTimes1000, kTurbo, kCount };
 inline constexpr int kSpeedCount = static_cast<int>(Speed::kCount);
@@ -54,6 +59,8 @@ struct AppState {
   std::string method, experiment;
   double fps = 0;
   double stepsPerSecond = 0;  ///< control steps of evolution per wall-clock second, recently
+  std::string message;        ///< the status line (App::Notify); an error also shows over the world
+  bool messageError = false;
 };
 
 class App {
@@ -62,13 +69,15 @@ class App {
   ~App();
 
   /// Loads an experiment/1 document (unknown keys are warnings, missing ones take defaults)
-  /// and restarts; false with errors (nothing changed) if it does not load.
+  /// and restarts; false with errors (nothing changed, the errors shown) if it does not load:
+  /// text that is not UTF-8 or longer than kMaxOpenBytes is refused before it is parsed.
   bool LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors);
   /// Loads the preset whose file name contains `name` (e.g. "obstacle_tree"); false if none.
   bool LoadPreset(const std::string& name);
   /// Opens a file by its content: a stats.csv or a report's summary.json in the Results
   /// window (the run goes on untouched), anything else as an experiment (LoadExperimentText).
-  /// False with located errors if it does not load.
+  /// A leading UTF-8 byte order mark is skipped; binary or non-UTF-8 text and text longer than
+  /// kMaxOpenBytes are refused. False with located errors (also shown) if it does not load.
   bool OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors);
   /// The Results window's contents as JSON (viewer::Results::StateJson; kind "none" if none).
   std::string ResultsStateJson() const;
@@ -103,13 +112,15 @@ class App {
   std::string CompareStateJson() const;
   /// Opens "watch the best" with the current champion (after the first generation).
   void WatchBest();
-  /// Replaces the fitness script of the running evolution (and of compare mode's runs).
+  /// Replaces the fitness script of the running evolution (and of compare mode's runs). A
+  /// script that does not compile (or is not UTF-8 text) is left in the editor with its
+  /// diagnostics, and the script in force stays.
   bool ApplyFitness(const std::string& source, base::Diagnostics* diagnostics);
 
   AppState State() const;
   /// State() as the JSON the web test API returns: {generation, bestFitness, avgFitness,
-  /// entropy, running, method, experiment, fps, stepsPerSecond, robots: [{x, y, heading}],
-  /// objects: [{type, x, y, angle}]} (mm, degrees).
+  /// entropy, running, method, experiment, fps, stepsPerSecond, message: {text, error},
+  /// robots: [{x, y, heading}], objects: [{type, x, y, angle}]} (mm, degrees).
   std::string StateJson() const;
   Session& Main() { return *main_; }
   std::string StatsCsv() const;
@@ -118,13 +129,18 @@ class App {
   /// Where world point (mm) appears in the main world view, in framebuffer pixels.
   bool WorldToScreen(double x, double y, float* sx, float* sy) const;
 
-  /// A message for the status line (errors of the last load, "link copied", ...).
+  /// A message for the status line ("Loaded ...", the errors of the last load, ...); an error
+  /// also shows in a window over the world until it is closed or replaced. Kept to its first
+  /// few kilobytes.
   void Notify(const std::string& message, bool error = false);
 
   struct Impl;  // detail/app_impl.h
 
  private:
   void AfterLoad();
+  /// Records a refused load: its errors go to `errors` and, under `headline`, to Notify.
+  bool Refuse(const std::string& headline, const std::string& file, const base::Diagnostics& ds,
+              base::Diagnostics* errors);
   /// The sessions the controls drive: the main run, or in compare mode every method's run.
   std::vector<Session*> Driven() const;
   int LeadGeneration() const;
@@ -141,6 +157,11 @@ class App {
   Speed speed_ = Speed::kTimes10;
   Speed speedBeforeGoal_ = Speed::kTimes10;
 };
+
+/// The web test API's answer to a load or an Apply: {ok, errors: ["file:line:col: message",
+/// ...], warnings: [...]}. Always valid JSON: bytes of the messages that are not UTF-8 are
+/// replaced by U+FFFD.
+std::string LoadResultJson(bool ok, const std::string& file, const base::Diagnostics& diagnostics);
 
 }  // namespace kgp::viewer
 

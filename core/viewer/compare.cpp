@@ -21,7 +21,7 @@ void StartCompare(App& app, App::Impl& m) {
     auto run = std::make_unique<CompareRun>();
     base::Diagnostics ds;
     if (!run->session.Load(def, &ds)) {
-      app.Notify("Compare: method " + name + " did not start: " + (ds.empty() ? "" : ds.front().message), true);
+      app.Notify("Compare: method " + name + " did not start:\n" + (ds.empty() ? "" : ds.front().message), true);
       continue;
     }
     m.compareRuns.push_back(std::move(run));
@@ -101,7 +101,7 @@ void StartWatch(App& app, App::Impl& m) {
   auto watch = std::make_unique<Watch>();
   watch->controllers.push_back(exp::MakeProgramController(c, def.khepera.maxCommand, &ds));
   if (!watch->controllers.back()) {
-    app.Notify("Cannot run the best program: " + (ds.empty() ? std::string() : ds.front().message), true);
+    app.Notify("Cannot run the best program:\n" + (ds.empty() ? std::string() : ds.front().message), true);
     return;
   }
   watch->world = std::make_unique<sim::World>(def, run.Experiment().seed);

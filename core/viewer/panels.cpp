@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -45,6 +46,8 @@ void HelpMarker(const char* text) {
 }
 
 namespace {
+
+const ImVec4 kErrorColour(1, 0.45f, 0.4f, 1), kWarningColour(1, 0.8f, 0.3f, 1);
 
 void Tooltip(const char* text) {
   if (ImGui::IsItemHovered() && text) ImGui::SetTooltip("%s", text);
@@ -113,12 +116,49 @@ void DrawControls(App& app, App::Impl& m) {
   bool compare = app.Comparing();
   if (ImGui::Checkbox("Compare all methods", &compare)) app.SetCompare(compare);
   Tooltip("Run every GP method on the same task and seed, each with its own world and population.");
-  if (!m.status.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, m.statusError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.6f, 0.9f, 0.6f, 1));
+  if (m.status.empty()) return ImGui::End();
+  if (!m.statusError) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.9f, 0.6f, 1));
     ImGui::TextWrapped("%s", m.status.c_str());
+  } else {  // one line: the whole text is in the message window (DrawMessage)
+    std::string headline = m.status.substr(0, m.status.find('\n'));
+    if (!headline.empty() && headline.back() == ':') headline.pop_back();
+    if (!m.messageOpen && ImGui::SmallButton("Show")) m.messageOpen = true;
+    if (!m.messageOpen) ImGui::SameLine();
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextUnformatted(headline.c_str());
+  }
+  ImGui::PopStyleColor();
+  ImGui::End();
+}
+
+// [SECTION] Messages ------------------------------------------------------------------------------
+
+void DrawMessage(App::Impl& m) {
+  if (!m.statusError || !m.messageOpen || m.status.empty()) return;
+  const float em = ImGui::GetFontSize();
+  const ImGuiIO& io = ImGui::GetIO();
+  auto world = m.layout.find("World");
+  const ImVec4 area = world != m.layout.end() ? world->second : ImVec4(0, 0, io.DisplaySize.x, io.DisplaySize.y);
+  ImGui::SetNextWindowPos(ImVec2(area.x + area.z * 0.5f, area.y + em * 2.5f), ImGuiCond_Always, ImVec2(0.5f, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(em * 20, 0), ImVec2(std::max(em * 20, area.z - em), io.DisplaySize.y * 0.6f));
+  if (m.messageFocus) ImGui::SetNextWindowFocus();
+  m.messageFocus = false;
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  ImGui::PushStyleColor(ImGuiCol_TitleBg, ImVec4(0.45f, 0.12f, 0.1f, 1));
+  ImGui::PushStyleColor(ImGuiCol_TitleBgActive, ImVec4(0.6f, 0.15f, 0.12f, 1));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("Message", &m.messageOpen, flags)) {
+    ImGui::PushTextWrapPos(std::min(em * 46, area.z - em * 2));
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextUnformatted(m.status.c_str(), m.status.c_str() + m.status.size());
     ImGui::PopStyleColor();
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK")) m.messageOpen = false;
   }
   ImGui::End();
+  ImGui::PopStyleColor(2);
 }
 
 // [SECTION] Experiment panel ----------------------------------------------------------------------
@@ -230,10 +270,7 @@ void DrawMethodChoice(App::Impl& m) {
 
 void ApplyDraft(App& app, App::Impl& m) {
   base::Diagnostics ds;
-  if (app.LoadExperimentText(base::DumpJson(m.draft), m.presetFile, &ds)) return;
-  std::string text;
-  for (const base::Diagnostic& d : ds) text += base::FormatDiagnostic("experiment", d) + "\n";
-  app.Notify(text, true);
+  app.LoadExperimentText(base::DumpJson(m.draft), m.presetFile, &ds);  // a refusal says why itself
 }
 
 void DrawFileButtons(App& app, App::Impl& m) {
@@ -280,9 +317,15 @@ void DrawExperimentPanel(App& app, App::Impl& m) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Discard")) m.draft = exp::ResolvedExperimentJson(app.Main().Document()), m.draftDirty = false;
-  for (const base::Diagnostic& d : m.loadDiagnostics)
-    ImGui::TextColored(d.severity == base::Severity::kError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(1, 0.8f, 0.3f, 1),
+  constexpr std::size_t kShown = 50;  // a document can hold thousands of mistakes
+  ImGui::PushTextWrapPos(0);
+  for (std::size_t i = 0; i < std::min(kShown, m.loadDiagnostics.size()); ++i) {
+    const base::Diagnostic& d = m.loadDiagnostics[i];
+    ImGui::TextColored(d.severity == base::Severity::kError ? kErrorColour : kWarningColour,
                        "%s", base::FormatDiagnostic("experiment", d).c_str());
+  }
+  ImGui::PopTextWrapPos();
+  if (m.loadDiagnostics.size() > kShown) ImGui::TextDisabled("... and %zu more", m.loadDiagnostics.size() - kShown);
   ImGui::End();
 }
 
@@ -295,7 +338,8 @@ void DrawFitnessEditor(App& app, App::Impl& m) {
                                 ImGuiInputTextFlags_AllowTabInput)) {
     fitness::Program probe;
     m.fitnessDiagnostics.clear();
-    m.fitnessCompiles = fitness::Compile(m.fitnessText, app.Main().Document().task.params, &probe, &m.fitnessDiagnostics);
+    m.fitnessCompiles = CheckText(m.fitnessText, &m.fitnessDiagnostics) &&
+                        fitness::Compile(m.fitnessText, app.Main().Document().task.params, &probe, &m.fitnessDiagnostics);
   }
   const bool modified = m.fitnessText != m.appliedFitness;
   ImGui::BeginDisabled(!modified || !m.fitnessCompiles);
@@ -314,9 +358,11 @@ void DrawFitnessEditor(App& app, App::Impl& m) {
   ImGui::TextDisabled(!modified ? "in force" : m.fitnessCompiles ? "compiles; not applied" : "does not compile");
   HelpMarker("Inputs: m1 m2 (motors), s0..s7 (IR), l0..l7 (light), collided, speed, x, y, heading. "
              "See docs/fitness-language.md.");
+  ImGui::PushTextWrapPos(0);
   for (const base::Diagnostic& d : m.fitnessDiagnostics)
-    ImGui::TextColored(d.severity == base::Severity::kError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(1, 0.8f, 0.3f, 1),
+    ImGui::TextColored(d.severity == base::Severity::kError ? kErrorColour : kWarningColour,
                        "%d:%d: %s", d.line, d.column, d.message.c_str());
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 

@@ -105,12 +105,14 @@ std::string ResolvePath(const std::string& path) {
   return path;
 }
 
-// Opens `path` in the app; false with the reason in `error`.
-bool OpenPath(const std::string& path, std::string* error) {
+// Opens `path` in the app; false with the reason in `error`. `*read` tells whether the file
+// could be read (a file the app then refuses shows the app's own message).
+bool OpenPath(const std::string& path, std::string* error, bool* read = nullptr) {
   const std::string file = ResolvePath(path);
   std::string text;
   kgp::base::Diagnostics ds;
   if (!kgp::shell::ReadTextFile(file, &text, error)) return false;
+  if (read) *read = true;
   if (gApp->OpenText(text, file, &ds)) return true;
   *error = kgp::base::FormatDiagnostics(file, ds, text);
   return false;
@@ -118,7 +120,8 @@ bool OpenPath(const std::string& path, std::string* error) {
 
 void OpenPath(const std::string& path) {
   std::string error;
-  if (!OpenPath(path, &error)) gApp->Notify(error, true);
+  bool read = false;
+  if (!OpenPath(path, &error, &read) && !read) gApp->Notify(error, true);
 }
 
 kgp::viewer::Host MakeHost(const std::string& assets) {

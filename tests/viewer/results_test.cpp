@@ -3,86 +3,25 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/base/json.h"
-#include "core/exp/report.h"
-#include "core/exp/run.h"
 #include "core/viewer/app.h"
 #include "core/viewer/results.h"
 #include "imgui.h"
 #include "imgui_internal.h"
 #include "tests/exp/exp_test_util.h"
+#include "tests/viewer/viewer_test_util.h"
 
 using namespace kgp;
 using exp::testing::ReadFromRepo;
 
-namespace {
-
-// The statistics of a finished small run of `method`.
-std::string RunStatsCsv(const std::string& method, std::uint64_t seed) {
-  exp::ExperimentDef def = exp::testing::LoadAsset(
-      "obstacle_tree", {"evolution.population=10", "evolution.generations=2", "evolution.steps_per_eval=2",
-                        "method.name=" + method, "seed=" + std::to_string(seed)});
-  return exp::testing::RunToEnd(def)->StatsCsv();
-}
-
-// summary.json of two methods x two seeds on the obstacle task.
-std::string SummaryJson() {
-  std::vector<exp::ReportRun> runs;
-  for (const char* method : {"tree", "arl"})
-    for (std::uint64_t seed : {1, 2}) {
-      exp::ReportRun r;
-      r.folder = std::string("obstacle_") + method + "/seed-" + std::to_string(seed);
-      r.info = {"obstacle", method, "obstacle avoidance", seed, 2};
-      base::Diagnostics ds;
-      REQUIRE(exp::ParseStatsCsv(RunStatsCsv(method, seed), &r.stats, &ds));
-      runs.push_back(std::move(r));
-    }
-  return base::DumpJson(exp::ReportSummaryJson(exp::BuildReport(std::move(runs), {}), "test"));
-}
-
-base::Json Parse(const std::string& json) {
-  base::Json j;
-  base::Diagnostics ds;
-  REQUIRE(base::ParseJson(json, &j, &ds));
-  return j;
-}
-
-// A Dear ImGui context with no window or renderer: frames are built and their draw data counted.
-struct HeadlessImGui {
-  HeadlessImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280, 800);
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
-  ~HeadlessImGui() { ImGui::DestroyContext(); }
-  // One frame; returns the vertices it drew.
-  int Frame(viewer::App& app) {
-    ImGui::GetIO().DeltaTime = 1.0f / 60;
-    ImGui::NewFrame();
-    app.Frame();
-    ImGui::Render();
-    return ImGui::GetDrawData()->TotalVtxCount;
-  }
-};
-
-viewer::Host RepoHost() {
-  viewer::Host host;
-  std::string file = "assets/experiments/obstacle_tree.json", text, error;
-  REQUIRE(ReadFromRepo(file, &text, &error));
-  host.presets.push_back({file, text});
-  host.readFile = ReadFromRepo;
-  return host;
-}
-
-}  // namespace
+using viewer::testing::HeadlessImGui;
+using viewer::testing::Parse;
+using viewer::testing::RepoHost;
+using viewer::testing::RunStatsCsv;
+using viewer::testing::SummaryJson;
 
 TEST_CASE("results files are told from experiments by their content", "[viewer][results]") {
   std::string experiment, error;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/base/json.h"
@@ -75,7 +76,13 @@ struct App::Impl {
 
   std::string status;
   bool statusError = false;
+  bool messageOpen = false;   // an error's window over the world is shown (until closed)
+  bool messageFocus = false;  // bring it to the front in the next frame
 };
+
+/// Whether `text` is text the viewer reads: at most kMaxOpenBytes of UTF-8 with no NUL byte.
+/// False with one located error ("not UTF-8 text: ...") otherwise.
+bool CheckText(std::string_view text, base::Diagnostics* errors);
 
 /// ImGui::Begin with the window placed by App::Layout (when it is first shown and whenever
 /// the display size changes).

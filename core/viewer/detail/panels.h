@@ -17,6 +17,8 @@ void DrawPlots(App& app, App::Impl& m);
 /// The Plots window's plots of a run's statistics (a live run's, or a stats.csv's).
 void DrawStatsPlots(const StatsSeries& series);
 void DrawProgram(App& app, App::Impl& m);
+/// The last error (App::Notify) in a window over the world, until it is closed or replaced.
+void DrawMessage(App::Impl& m);
 
 /// Compare mode: one run per method on the current experiment, same seed for all.
 void StartCompare(App& app, App::Impl& m);
