@@ -102,7 +102,7 @@ test('a bad file opened or dropped is refused with its name and place, and the r
     ['empty.json', Buffer.alloc(0), /empty\.json did not open:\nempty\.json:1:1: the file is empty/],
     ['picture.png', png, /picture\.png:1:1: not text: a byte that is not UTF-8 \(0x89\)/],
     ['cut.json', experiment.subarray(0, 700), /The experiment did not load:\ncut\.json:\d+:\d+: invalid JSON/],
-    ['latin1.json', Buffer.from('{"kgp": "experiment/1", "name": "caf\xe9"}', 'latin1'), /latin1\.json:1:37: not text: byte 0xe9/],
+    ['latin1.json', Buffer.from('{"kgp": "experiment/1", "name": "caf\xe9"}', 'latin1'), /latin1\.json:1:37: not text: a byte that is not UTF-8 \(0xE9\)/],
     ['big.json', big, /big\.json:1:16777217: too long: the viewer reads at most 16 MB/],
     ['stats.csv', Buffer.from('generation,best_fitness\n0,1\n'), /stats\.csv did not open:\nstats\.csv:1:1: not a kgp stats\.csv header/],
     ['summary.json', Buffer.from('{"kgp": "report/1", "groups": 3}'), /summary\.json: \/missing_runs: expected a whole number/],
