@@ -141,23 +141,24 @@ void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
   origin_ = {-margin, -margin};
   nx_ = static_cast<int>(std::ceil((arena.x + 2 * margin) / kCellMm));
   ny_ = static_cast<int>(std::ceil((arena.y + 2 * margin) / kCellMm));
-  // Two passes over the obstacles: count per cell, then fill (a compact CSR layout).
-  std::vector<std::vector<int>> lists(static_cast<std::size_t>(nx_) * ny_);
-  for (std::size_t k = 0; k < objects.size(); ++k) {
-    if (!IsStaticObstacle(objects[k])) continue;
-    const Solid& s = objects[k].solid;
-    Vec2 lo{s.center.x - s.boundRadius, s.center.y - s.boundRadius};
-    Vec2 hi{s.center.x + s.boundRadius, s.center.y + s.boundRadius};
-    for (int y = CellY(lo.y); y <= CellY(hi.y); ++y)
-      for (int x = CellX(lo.x); x <= CellX(hi.x); ++x)
-        lists[static_cast<std::size_t>(y) * nx_ + x].push_back(static_cast<int>(k));
-  }
-  cellStart_.assign(lists.size() + 1, 0);
-  items_.clear();
-  for (std::size_t c = 0; c < lists.size(); ++c) {
-    items_.insert(items_.end(), lists[c].begin(), lists[c].end());
-    cellStart_[c + 1] = static_cast<int>(items_.size());
-  }
+  auto forEachCover = [&](auto&& visit) {  // every (cell, obstacle) whose bounds meet, obstacles in order
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      if (!IsStaticObstacle(objects[k])) continue;
+      const Solid& s = objects[k].solid;
+      Vec2 lo{s.center.x - s.boundRadius, s.center.y - s.boundRadius};
+      Vec2 hi{s.center.x + s.boundRadius, s.center.y + s.boundRadius};
+      for (int y = CellY(lo.y); y <= CellY(hi.y); ++y)
+        for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) visit(static_cast<std::size_t>(y) * nx_ + x, static_cast<int>(k));
+    }
+  };
+  // Two passes over the obstacles: count per cell, then fill (a compact CSR layout; no list per
+  // cell, which made large arenas slow to build).
+  cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  forEachCover([&](std::size_t c, int) { ++cellStart_[c + 1]; });
+  for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+  items_.assign(static_cast<std::size_t>(cellStart_.back()), 0);
+  std::vector<int> next(cellStart_.begin(), cellStart_.end() - 1);
+  forEachCover([&](std::size_t c, int k) { items_[static_cast<std::size_t>(next[c]++)] = k; });
   stamp_.assign(objects.size(), 0);
   queryId_ = 0;
 }
