@@ -266,7 +266,7 @@ Diagnostic At(const Token& t, std::string message) { return base::TextError(t.li
 
 bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
   constexpr int kHeaderLines = 7, kBitmapWords = 8000, kFields = 5;
-  constexpr double kClassicSize = 1000;
+  constexpr double kClassicSize = 1000, kMaxClassicAngle = 3600;
   int headerLines = 0;
   std::vector<Token> tokens = Tokenize(text, kHeaderLines, &headerLines);
   if (headerLines < kHeaderLines) {
@@ -274,7 +274,10 @@ bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
     return false;
   }
   if (tokens.size() < static_cast<std::size_t>(kBitmapWords)) {
-    ds->push_back(base::PathError("", "file ends inside the bitmap: found " + std::to_string(tokens.size()) + " of 8000 words"));
+    int line = 0, column = 0;
+    base::LineColumnAt(text, text.size(), &line, &column);
+    ds->push_back(base::TextError(line, column, "file ends inside the bitmap: found " + std::to_string(tokens.size()) +
+                                                    " of 8000 words"));
     return false;
   }
   for (int i = 0; i < kBitmapWords; ++i) {
@@ -298,6 +301,16 @@ bool ParseClassicWorld(std::string_view text, WorldDef* out, Diagnostics* ds) {
         ds->push_back(At(tokens[r + f], "expected a number, found '" + std::string(tokens[r + f].text) + "'"));
         return false;
       }
+    }
+    // What world/1 accepts (the import is written as one): centres inside the arena, angles
+    // within ±3600°.
+    if (v[1] < 0 || v[1] > kClassicSize || v[2] < 0 || v[2] > kClassicSize) {
+      ds->push_back(At(tokens[r + 1], "the object's centre lies outside the 1000 x 1000 mm arena"));
+      return false;
+    }
+    if (v[3] < -kMaxClassicAngle || v[3] > kMaxClassicAngle) {
+      ds->push_back(At(tokens[r + 3], "angle out of range [-3600, 3600] degrees"));
+      return false;
     }
     ObjectDef o;
     // Classic frame: origin top-left, y down, angles clockwise on screen; ours is y up.
