@@ -224,6 +224,9 @@ bool ReadGroup(SummaryReader& r, const base::Json& g, const std::string& at, Gro
         !r.Numbers(*band, here, "q3", &b.q3) || !r.Number(*last, lastAt, "mean", &out->finalMean[m]) ||
         !r.Number(*last, lastAt, "sd", &out->finalSd[m]))
       return false;
+    // The viewer plots the quartiles along the median, value by value.
+    if (b.q1.size() != b.median.size() || b.q3.size() != b.median.size())
+      return r.Fail(here, "q1, median and q3 of the same length (one value per generation)");
   }
   for (int k = 0; k < kScoreCount; ++k) {
     const std::string scoresAt = base::JoinPath(at, "scores");
