@@ -141,7 +141,7 @@ bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors) {
   std::size_t first = errors->size();
   auto fail = [&](std::string path, std::string message) { errors->push_back(base::PathError(std::move(path), std::move(message))); };
   if (plan.experiments.empty() == plan.tasks.empty())
-    fail("", "expected either \"experiments\" (files) or \"tasks\" (with \"methods\"), not both or neither");
+    fail("/", "expected either \"experiments\" (files) or \"tasks\" (with \"methods\"), not both or neither");
   if (!plan.tasks.empty() && plan.methods.empty()) fail("/methods", "\"tasks\" needs at least one method");
   for (std::size_t i = 0; i < plan.methods.size(); ++i)
     if (!IsMethod(plan.methods[i]))
