@@ -1,56 +1,65 @@
-# Fuzzing the fitness language (tests/fuzz/fitness_fuzz.cpp) and snapshots, the saved state
-# `kgp run --resume` reads (tests/fuzz/snapshot_fuzz.cpp).
+# Fuzzing every input a user can give, one target each (tests/fuzz/<name>_fuzz.cpp):
+#   fitness        the fitness language (.fit scripts)
+#   snapshot       snapshots, the saved state `kgp run --resume` reads
+#   world          world/1 files, then a short simulation of what loads
+#   experiment     experiment/1 files (and a run folder's experiment.json), then a short run
+#   controller     controller/1 files (best.json, kgp eval), then a few control steps
+#   program        program text of each method (first byte: the method), then runs and breeding
+#   study          study/1 plans (kgp batch) and batch.json (kgp batch --status, kgp report)
+#   classic_world  Khepera Simulator 2.0 .world files (kgp import-world)
+#   stats          stats.csv (kgp report, the viewer), then the report's statistics and page
+#   summary        a report's summary.json (the viewer)
+# The targets over JSON formats share a structure-aware mutator (json_mutator.h); all share
+# fuzz_common.h.
 #
-# Always (native builds): fitness_fuzz_replay and snapshot_fuzz_replay feed every file of their
-# seed corpus once through the fuzz target, as the ctest tests native.fitness.fuzz_corpus and
-# native.snapshot.fuzz_corpus, so a fixed crash stays fixed.
+# Always (native builds): <name>_fuzz_replay feeds every file of the seed corpus corpus/<name>
+# once through the target (and, for the JSON targets, a few mutants of each), as the ctest test
+# native.<name>.fuzz_corpus, so a fixed crash stays fixed.
 #
-# With -DKGP_BUILD_FUZZERS=ON and clang: the libFuzzer binaries fitness_fuzz and snapshot_fuzz,
-# with ASan and UBSan:
+# With -DKGP_BUILD_FUZZERS=ON and clang: the libFuzzer binaries <name>_fuzz, with ASan and UBSan:
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
 #         -DCMAKE_C_COMPILER=clang -DKGP_BUILD_FUZZERS=ON
-#   cmake --build build/fuzz --target fitness_fuzz
-#   mkdir -p build/fuzz/corpus && build/fuzz/tests/fuzz/fitness_fuzz build/fuzz/corpus \
-#         tests/fuzz/corpus/fitness -dict=tests/fuzz/fitness.dict -jobs=1 -max_total_time=600
-#   cmake --build build/fuzz --target snapshot_fuzz
-#   mkdir -p build/fuzz/snapshots && build/fuzz/tests/fuzz/snapshot_fuzz build/fuzz/snapshots \
-#         tests/fuzz/corpus/snapshot -dict=tests/fuzz/snapshot.dict -max_len=65536 -max_total_time=600
-# New inputs go to build/fuzz/corpus (or snapshots); add a crash reproducer (once fixed) to the
-# seed corpus.
+#   cmake --build build/fuzz --target <name>_fuzz
+#   mkdir -p build/fuzz/<name> && build/fuzz/tests/fuzz/<name>_fuzz build/fuzz/<name> \
+#         tests/fuzz/corpus/<name> -dict=tests/fuzz/<name>.dict -max_len=<bytes> -timeout=10 \
+#         -max_total_time=900
+# with -max_len 4096 for fitness and program, 65536 for the others (classic worlds hold an
+# 8000-word bitmap: about 25 kB). New inputs go to build/fuzz/<name>; add a crash reproducer
+# (once fixed) to the seed corpus.
 
-set(KGP_FITNESS_CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/fitness")
-set(KGP_SNAPSHOT_CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/snapshot")
-
-add_executable(fitness_fuzz_replay fitness_fuzz.cpp replay_main.cpp)
-target_link_libraries(fitness_fuzz_replay PRIVATE kgp_core)
-target_compile_options(fitness_fuzz_replay PRIVATE ${KGP_WARNINGS})
-add_test(NAME native.fitness.fuzz_corpus COMMAND fitness_fuzz_replay "${KGP_FITNESS_CORPUS}")
-
-add_executable(snapshot_fuzz_replay snapshot_fuzz.cpp replay_main.cpp)
-target_link_libraries(snapshot_fuzz_replay PRIVATE kgp_core)
-target_compile_options(snapshot_fuzz_replay PRIVATE ${KGP_WARNINGS})
-add_test(NAME native.snapshot.fuzz_corpus COMMAND snapshot_fuzz_replay "${KGP_SNAPSHOT_CORPUS}")
+# kgp_fuzz_target(NAME): NAME_fuzz.cpp as NAME_fuzz_replay (the ctest test
+# native.NAME.fuzz_corpus over corpus/NAME) and, with KGP_BUILD_FUZZERS, as the libFuzzer binary
+# NAME_fuzz over the instrumented core (kgp_fuzz_core).
+function(kgp_fuzz_target name)
+  add_executable(${name}_fuzz_replay ${name}_fuzz.cpp replay_main.cpp)
+  target_link_libraries(${name}_fuzz_replay PRIVATE kgp_core)
+  target_compile_options(${name}_fuzz_replay PRIVATE ${KGP_WARNINGS})
+  target_compile_definitions(${name}_fuzz_replay PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME native.${name}.fuzz_corpus COMMAND ${name}_fuzz_replay "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+  if(NOT KGP_BUILD_FUZZERS)
+    return()
+  endif()
+  add_executable(${name}_fuzz ${name}_fuzz.cpp)
+  target_link_libraries(${name}_fuzz PRIVATE kgp_fuzz_core)
+  target_compile_definitions(${name}_fuzz PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
+  target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
 
 if(KGP_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "KGP_BUILD_FUZZERS needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  set(KGP_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
-  # The language's own sources, all instrumented (the rest of the core is not involved).
-  file(GLOB KGP_FUZZED_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/core/base/*.cpp"
-       "${CMAKE_SOURCE_DIR}/core/fitness/*.cpp")
-  add_executable(fitness_fuzz fitness_fuzz.cpp ${KGP_FUZZED_SOURCES})
-  target_include_directories(fitness_fuzz PRIVATE "${CMAKE_SOURCE_DIR}")
-  target_link_libraries(fitness_fuzz PRIVATE kgp_header_deps)
-  target_compile_options(fitness_fuzz PRIVATE ${KGP_FUZZ_FLAGS})
-  target_link_options(fitness_fuzz PRIVATE ${KGP_FUZZ_FLAGS})
-  # A resume involves the whole core: all of it instrumented; Box2D (a dependency) is not.
+  # The whole core, instrumented once for every target (Box2D, a dependency, is not).
   file(GLOB KGP_CORE_FUZZED_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/core/base/*.cpp"
        "${CMAKE_SOURCE_DIR}/core/sim/*.cpp" "${CMAKE_SOURCE_DIR}/core/fitness/*.cpp"
        "${CMAKE_SOURCE_DIR}/core/gp/*.cpp" "${CMAKE_SOURCE_DIR}/core/exp/*.cpp")
-  add_executable(snapshot_fuzz snapshot_fuzz.cpp ${KGP_CORE_FUZZED_SOURCES})
-  target_include_directories(snapshot_fuzz PRIVATE "${CMAKE_SOURCE_DIR}")
-  target_link_libraries(snapshot_fuzz PRIVATE kgp_header_deps box2d)
-  target_compile_options(snapshot_fuzz PRIVATE ${KGP_FUZZ_FLAGS})
-  target_link_options(snapshot_fuzz PRIVATE ${KGP_FUZZ_FLAGS})
+  add_library(kgp_fuzz_core STATIC ${KGP_CORE_FUZZED_SOURCES})
+  target_include_directories(kgp_fuzz_core PUBLIC "${CMAKE_SOURCE_DIR}")
+  target_link_libraries(kgp_fuzz_core PUBLIC kgp_header_deps box2d)
+  target_compile_options(kgp_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
 endif()
+
+foreach(name fitness snapshot world experiment controller program study classic_world stats summary)
+  kgp_fuzz_target(${name})
+endforeach()

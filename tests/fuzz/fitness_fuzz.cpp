@@ -18,15 +18,13 @@
 
 #include "core/fitness/detail/compiler.h"
 #include "core/fitness/fitness.h"
+#include "tests/fuzz/fuzz_common.h"
 
 namespace {
 
 using kgp::fitness::FitnessInputs;
 using kgp::fitness::Program;
-
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
+using kgp::fuzz::Require;
 
 bool Same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 

@@ -19,16 +19,15 @@
 #include "core/base/json.h"
 #include "core/exp/run.h"
 #include "tests/exp/small_run.h"
+#include "tests/fuzz/fuzz_common.h"
 
 namespace {
 
 using kgp::base::Diagnostics;
 using kgp::base::Json;
 using kgp::exp::Run;
-
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
+using kgp::fuzz::Located;
+using kgp::fuzz::Require;
 
 struct Config {
   std::string method;
@@ -74,13 +73,6 @@ std::vector<Subject>& Subjects() {
     return s;
   }();
   return subjects;
-}
-
-bool Located(const Diagnostics& ds) {
-  if (!kgp::base::HasErrors(ds)) return false;
-  for (const kgp::base::Diagnostic& d : ds)
-    if ((d.path.empty() && d.line <= 0) || d.message.empty()) return false;
-  return true;
 }
 
 // What a successful resume must allow: writing a snapshot that resumes again to itself, and
