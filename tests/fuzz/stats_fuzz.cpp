@@ -32,15 +32,11 @@ void CheckParsed(const RunStats& stats) {
   for (const std::vector<double>& column : stats.columns) Require(column.size() == stats.rows.size());
 }
 
+// A run of `method` on `task` with these statistics (classified at differing intervals).
 ReportRun MakeRun(const RunStats& stats, const std::string& task, const std::string& method, std::uint64_t seed) {
   ReportRun run;
+  run.info = {task, method, task + " " + method, seed, static_cast<int>(stats.rows.size()), static_cast<int>(seed % 3)};
   run.folder = task + "_" + method + "/seed-" + std::to_string(seed);
-  run.info.task = task;
-  run.info.method = method;
-  run.info.experiment = task + " " + method;
-  run.info.seed = seed;
-  run.info.generations = static_cast<int>(stats.rows.size());
-  run.info.classifyEvery = static_cast<int>(seed % 3);
   run.stats = stats;
   return run;
 }
