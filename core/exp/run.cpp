@@ -1,5 +1,7 @@
 #include "core/exp/run.h"
 
+#include <algorithm>
+
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
@@ -8,10 +10,17 @@ std::unique_ptr<Run> Run::Create(const ExperimentDef& def, base::Diagnostics* er
   run->def_ = def;
   base::Diagnostics scriptErrors;
   if (!fitness::Compile(def.task.source, def.task.params, &run->fitness_, &scriptErrors)) {
-    for (base::Diagnostic& d : scriptErrors) {
-      d.file = def.task.fitnessFile.empty() ? "(task.source)" : def.task.fitnessFile;
-      errors->push_back(d);
+    // Errors without a line are about the params the experiment overrides (the script itself
+    // compiled): they are at /task/params.
+    const bool inScript = std::any_of(scriptErrors.begin(), scriptErrors.end(),
+                                      [](const base::Diagnostic& d) { return d.line > 0; });
+    if (!inScript) {
+      base::AddressTextErrors(scriptErrors, "/task/params", errors);
+      return nullptr;
     }
+    for (base::Diagnostic& d : scriptErrors) d.file = def.task.fitnessFile;
+    if (def.task.fitnessFile.empty()) base::AddressTextErrors(scriptErrors, kTaskSourcePath, errors);  // inline
+    else errors->insert(errors->end(), scriptErrors.begin(), scriptErrors.end());
     return nullptr;
   }
   run->method_ = gp::CreateMethod(def.method, def.methodParams, "/method", errors);

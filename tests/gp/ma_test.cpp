@@ -82,6 +82,26 @@ bool SameBehaviour(const MaProgram& a, const MaProgram& b, base::Rng& rng) {
 
 // [SECTION] Compression and expansion -------------------------------------------------------------
 
+TEST_CASE("program texts are bounded: definitions and the work of nested modules", "[gp][ma]") {
+  // Each module calls the one before twice: the work doubles with every level.
+  auto chain = [](int levels) {
+    std::string text = "(defun MOD0 (ARG0) (Add ARG0 1))\n";
+    for (int k = 1; k < levels; ++k)
+      text += "(defun MOD" + std::to_string(k) + " (ARG0) (Add (MOD" + std::to_string(k - 1) + " ARG0) (MOD" +
+              std::to_string(k - 1) + " ARG0)))\n";
+    return text + "(m1 (MOD" + std::to_string(levels - 1) + " s0))\n(m2 s1)\n";
+  };
+  MaParams params;
+  params.maxModules = kMaxModulesLimit;
+  Parse(chain(20), params);  // about 2^21 node evaluations: within the limit
+  const std::string tooMuch = ParseError(chain(40), params);
+  CHECK(tooMuch.find("1:1: one run of the program evaluates 3.3e+12 nodes (its EC), more than the limit of 16777216") == 0);
+  std::string many;
+  for (int k = 0; k <= kMaxDefinitions; ++k) many += "(defun F" + std::to_string(k) + " () (Add s0 1))\n";
+  CHECK(ParseError(many + "(m1 s0)\n(m2 s1)\n", params) ==
+        "257:1: more than 256 function definitions (the limit of a program text)");
+}
+
 TEST_CASE("compression cuts at the depth and expansion gives the subtree back", "[gp][ma]") {
   const std::string original = "(m1 (Add (Mul s0 (Sub s1 2)) (Div l0 3)))\n(m2 (SHL s2 (XOR s3 (OR l1 l2))))\n";
   MaProgram p = Parse(original);
@@ -370,7 +390,7 @@ TEST_CASE("ma parameters resolve to every default and bad ones are located", "[g
   CHECK(error(R"J({"compresion_probability": 0.2})J") ==
         "/method/compresion_probability: unknown key 'compresion_probability'");
   CHECK(error(R"J({"expansion_probability": 2})J") ==
-        "/method/expansion_probability: value 2.0 is out of range [0.0, 1.0]");
+        "/method/expansion_probability: value 2 is out of range [0, 1]");
   CHECK(error(R"J({"compression_min_depth": 0})J") == "/method/compression_min_depth: value 0 is out of range [1, 64]");
   CHECK(error(R"J({"compression_min_depth": 6})J") ==
         "/method/compression_min_depth: compression_min_depth 6 exceeds compression_max_depth 5");
@@ -378,7 +398,7 @@ TEST_CASE("ma parameters resolve to every default and bad ones are located", "[g
   CHECK(error(R"J({"max_module_arity": -1})J") == "/method/max_module_arity: value -1 is out of range [0, 255]");
   CHECK(error(R"J({"adaptive_rates": "yes"})J") == "/method/adaptive_rates: expected true or false, found a string");
   CHECK(error(R"J({"adaptive_entropy_threshold": 0})J") ==
-        "/method/adaptive_entropy_threshold: value 0.0 is out of range [0.1, 3.0]");
+        "/method/adaptive_entropy_threshold: value 0 is out of range [0.1, 3]");
   CHECK(error(R"J({"max_depth": 3})J") == "/method/init_depth: init_depth 4 exceeds max_depth 3");
 }
 
@@ -472,7 +492,7 @@ TEST_CASE("adaptive rates follow the generations and are saved with the populati
   CHECK(other.Rates().expansion == m.Rates().expansion);
   saved["rates"]["expansion"] = 2;
   CHECK_FALSE(other.Load(saved, &ds));
-  CHECK(testing::First(ds) == "/rates/expansion: value 2.0 is out of range [0.0, 1.0]");
+  CHECK(testing::First(ds) == "/rates/expansion: value 2 is out of range [0, 1]");
   saved.erase("rates");  // saved whenever the rates adapt: without them the population is damaged
   ds.clear();
   CHECK_FALSE(other.Load(saved, &ds));
