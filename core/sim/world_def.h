@@ -46,6 +46,11 @@ inline bool IsRectangle(ObjectType t) {
 /// are held to these (docs/file-formats.md, "Limits").
 inline constexpr int kMaxRobots = 100;
 inline constexpr int kMaxObjects = 1024;
+/// The farthest a robot may drive in one control step at full speed (speed_per_unit x
+/// max_command x step_ms). Near contacts a step takes one Box2D sub-step per millimetre a robot
+/// moves, so this bounds the sub-steps of a control step (the real Khepera moves 102 mm in a
+/// 100 ms step).
+inline constexpr double kMaxMoveMmPerStep = 500;
 
 /// The Khepera I model shared by all robots of a world.
 struct KheperaDef {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/base/number_text.h"
+
 namespace kgp::sim {
 namespace {
 
@@ -105,6 +107,15 @@ void ReadArray(ObjectReader& r, const char* key, int limit, const char* what, Re
   for (std::size_t i = 0; i < items->size(); ++i) readItem((*items)[i], base::JoinPath(r.PathOf(key), i));
 }
 
+void CheckTopSpeed(const WorldDef& w, const std::string& path, Diagnostics* ds) {
+  const double move = w.khepera.speedPerUnit * w.khepera.maxCommand * w.stepMs * 0.001;
+  if (move <= kMaxMoveMmPerStep) return;
+  ds->push_back(base::PathError(path + "/khepera/speed_per_unit",
+                                "at full speed a robot would move " + base::FormatNumber(move) +
+                                    " mm in one control step (speed_per_unit x max_command x step_ms / 1000); at most " +
+                                    base::FormatNumber(kMaxMoveMmPerStep) + " mm"));
+}
+
 void CheckPlacement(const WorldDef& w, const std::string& path, Diagnostics* ds) {
   auto inside = [&](Vec2 p, double margin) {
     return p.x >= margin && p.y >= margin && p.x <= w.size.x - margin && p.y <= w.size.y - margin;
@@ -147,8 +158,10 @@ bool WorldFromJson(const Json& json, const std::string& path, WorldDef* out, Dia
     ReadArray(r, "robots", kMaxRobots, "robots",
               [&](const Json& j, const std::string& p) { ReadRobot(j, p, &w, ds, unknown); });
   }
-  if (!base::HasErrorsSince(*ds, before))
+  if (!base::HasErrorsSince(*ds, before)) {
+    CheckTopSpeed(w, path, ds);
     CheckPlacement(w, path, ds);
+  }
   if (base::HasErrorsSince(*ds, before)) return false;
   *out = std::move(w);
   return true;

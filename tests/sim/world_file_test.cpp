@@ -242,3 +242,22 @@ TEST_CASE("worlds hold at most kMaxRobots robots and kMaxObjects objects", "[sim
   CHECK(full.Objects().size() == static_cast<std::size_t>(kMaxObjects));
   CHECK(full.RobotCount() == static_cast<std::size_t>(kMaxRobots));
 }
+
+TEST_CASE("a robot drives at most kMaxMoveMmPerStep in one control step", "[sim][files]") {
+  auto world = [](double speedPerUnit, double stepMs) {
+    base::Json j = {{"kgp", "world/1"}, {"step_ms", stepMs},
+                    {"khepera", {{"speed_per_unit", speedPerUnit}, {"max_command", 127}}}};
+    return base::DumpJson(j);
+  };
+  WorldDef def;
+  base::Diagnostics ds;
+  CHECK(ParseWorld(world(8, 100), &def, &ds));    // the real Khepera: 101.6 mm
+  CHECK(ParseWorld(world(39, 100), &def, &ds));   // 495.3 mm
+  CHECK_FALSE(ParseWorld(world(8, 1000), &def, &ds));  // 1016 mm: one-second steps at full speed
+  REQUIRE(ds.size() == 1);
+  CHECK(ds.back().path == "/khepera/speed_per_unit");
+  CHECK(ds.back().message ==
+        "at full speed a robot would move 1016 mm in one control step (speed_per_unit x max_command x step_ms / 1000); "
+        "at most 500 mm");
+  CHECK_FALSE(ParseWorld(world(1000, 100), &def, &ds));
+}
