@@ -73,10 +73,7 @@ std::unique_ptr<sim::Controller> MakeProgramController(const ControllerDef& def,
   method->Initialize(rng, 1);
   base::Diagnostics programErrors;
   if (!method->SetProgramText(0, def.program, &programErrors)) {
-    for (base::Diagnostic& d : programErrors) {
-      d.path = "/program";
-      errors->push_back(d);
-    }
+    base::AddressTextErrors(programErrors, "/program", errors);  // places in the text, not the file
     return nullptr;
   }
   return std::make_unique<ProgramController>(std::move(method), def.motorDivisor, maxCommand, def.method + " program");

@@ -130,4 +130,42 @@ run report "$tmp/b" -o "$tmp/rep3/r.html"
 check "report: a batch.json field of the wrong type is located" $([ $rc = 2 ] &&
   has "batch.json: /runs/0/index: expected an integer, found a string" && [ ! -e "$tmp/rep3" ]; ok $?)
 
+# --- work without bound: counts past their limits are refused before any work
+python3 - "$tmp" <<'PY'
+import json, sys
+tmp = sys.argv[1]
+stacked = {"kgp": "world/1", "robots": [{"pos": [500, 500]}] * 3000}
+json.dump(stacked, open(tmp + "/stacked.json", "w"))
+fast = {"kgp": "world/1", "step_ms": 1000, "khepera": {"speed_per_unit": 1000, "max_command": 127}}
+json.dump(fast, open(tmp + "/fast.json", "w"))
+wide = "(defun F (" + " ".join("ARG%d" % i for i in range(256)) + ") (Add ARG0 ARG1))\n"
+wide += "(m1 (F" + " s0" * 256 + "))\n(m2 s0)\n"
+many = "".join("(defun F%d (ARG0) ARG0)\n" % i for i in range(20000)) + "(m1 s0)\n(m2 s0)\n"
+for name, program in (("wide", wide), ("many", many)):
+    json.dump({"kgp": "controller/1", "method": "ma", "program": program}, open(tmp + "/" + name + ".json", "w"))
+PY
+run sim --world "$tmp/stacked.json" --steps 10
+check "sim: 3000 robots are refused at once" $([ $rc = 2 ] && has "stacked.json: /robots: 3000 robots: a world holds at most 100"; ok $?)
+run sim --world "$tmp/fast.json" --steps 10
+check "sim: robots that would drive a metre per step are refused" $([ $rc = 2 ] &&
+  has "fast.json: /khepera/speed_per_unit: at full speed a robot would move 127000 mm in one control step"; ok $?)
+run eval --controller "$tmp/wide.json" --world "$world" --steps 5
+check "eval: a definition of 256 parameters is located in the program text" $([ $rc = 2 ] &&
+  has "wide.json: /program: line 1, column 1686: too many parameters: a function takes at most 255" && no_library_text; ok $?)
+run eval --controller "$tmp/many.json" --world "$world" --steps 5
+check "eval: 20000 definitions are refused" $([ $rc = 2 ] &&
+  has "many.json: /program: line 257, column 1: more than 256 function definitions (the limit of a program text)"; ok $?)
+
+# --- import-world writes only worlds kgp accepts
+classic="$src/tests/sim/fixtures/classic_b.world"
+sed '$s/.*/2, 1250, 750, 0, 0/' "$classic" >"$tmp/outside.world"
+run import-world "$tmp/outside.world" -o "$tmp/outside.json"
+check "import-world: an object outside the arena is located and nothing is written" $([ $rc = 2 ] &&
+  has "outside.world:510:4: the object's centre (1250, 750) lies outside the 1000 x 1000 arena" && [ ! -e "$tmp/outside.json" ]; ok $?)
+sed '$s/.*/2, 250, 750, 100000, 0/' "$classic" >"$tmp/turned.world"
+run import-world "$tmp/turned.world" -o "$tmp/turned.json"
+check "import-world: a huge angle is a rotation" $([ $rc = 0 ]; ok $?)
+run sim --world "$tmp/turned.json" --steps 5
+check "import-world: kgp sim accepts what it wrote" $([ $rc = 0 ]; ok $?)
+
 finish
