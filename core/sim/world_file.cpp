@@ -14,6 +14,7 @@ using base::Json;
 using base::ObjectReader;
 
 constexpr double kMaxExtentMm = 100000;  // 100 m: far beyond any Khepera arena
+constexpr double kMinSizeMm = 1;  // the thinnest wall (Box2D needs an area it can divide a mass by)
 
 // The keys an object of each type may carry (besides "type").
 bool KeyAppliesTo(const std::string& key, ObjectType t) {
@@ -47,8 +48,8 @@ void ReadObject(const Json& j, const std::string& path, WorldDef* world, Diagnos
   r.Require("pos");
   r.Pair("pos", &o.pos.x, &o.pos.y);
   if (KeyAppliesTo("size", o.type) && r.Pair("size", &o.size.x, &o.size.y) &&
-      (o.size.x <= 0 || o.size.y <= 0 || o.size.x > kMaxExtentMm || o.size.y > kMaxExtentMm))
-    r.Error("size", "expected [width, height] with both in (0, 100000] mm");
+      (o.size.x < kMinSizeMm || o.size.y < kMinSizeMm || o.size.x > kMaxExtentMm || o.size.y > kMaxExtentMm))
+    r.Error("size", "expected [width, height] with both in [1, 100000] mm");
   if (KeyAppliesTo("angle", o.type)) r.Number("angle", &o.angle, -3600, 3600);
   if (KeyAppliesTo("radius", o.type)) r.Number("radius", &o.radius, 0.5, kMaxExtentMm);
   if (KeyAppliesTo("mass", o.type)) {

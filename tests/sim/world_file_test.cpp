@@ -116,6 +116,9 @@ TEST_CASE("bad world files give located errors", "[sim][files]") {
         "w.json: /objects/0/type: unknown object type 'rock' (expected brick, cork, box, lamp or lightbox)");
   CHECK(FirstError(R"({"kgp": "world/1", "objects": [{"type": "lamp", "pos": [1, 2], "size": [3, 4]}]})") ==
         "w.json: /objects/0/size: 'size' does not apply to a lamp");
+  // A box of no area has no density (Box2D would compute NaN positions).
+  CHECK(FirstError(R"({"kgp": "world/1", "objects": [{"type": "box", "pos": [100, 100], "size": [1e-320, 40]}]})") ==
+        "w.json: /objects/0/size: expected [width, height] with both in [1, 100000] mm");
   CHECK(FirstError(R"({"kgp": "world/1", "objects": [{"type": "box", "pos": [100, 100], "mass": -1}]})") ==
         "w.json: /objects/0/mass: value -1 is out of range [0.1, 1000000]");
   CHECK(FirstError(R"({"kgp": "world/1", "robots": [{"pos": [5, 500]}]})") ==
