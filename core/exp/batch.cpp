@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
+#include <set>
 
 #include "core/base/rng.h"
 #include "core/base/utf8.h"
@@ -14,6 +15,8 @@ namespace {
 
 constexpr std::uint64_t kSeedMask = (std::uint64_t{1} << 53) - 1;
 constexpr int kMaxSeeds = 100000;
+constexpr std::size_t kMaxPlanRuns = 100000;  // runs a plan expands to (each gets a folder)
+constexpr std::size_t kMaxKeyLength = 100;    // a run key is a folder name: well inside NAME_MAX (255)
 
 bool IsMethod(const std::string& name) {
   std::vector<std::string> names = gp::MethodNames();
@@ -159,17 +162,24 @@ bool ValidatePlan(const StudyPlan& plan, base::Diagnostics* errors) {
       fail(base::JoinPath("/settings", i), problem + ", found '" + base::EscapeNonUtf8(plan.settings[i]) + "'");
   }
   if (base::HasErrorsSince(*errors, first)) return false;
+  const std::size_t methods = std::max<std::size_t>(plan.methods.size(), 1);
+  const std::size_t cellCount = (plan.tasks.empty() ? plan.experiments.size() : plan.tasks.size()) * methods;
+  if (cellCount > kMaxPlanRuns / static_cast<std::size_t>(plan.seeds)) {
+    fail("/seeds", std::to_string(cellCount) + " experiment and method pairs x " + std::to_string(plan.seeds) +
+                       " seeds: a plan holds at most " + std::to_string(kMaxPlanRuns) + " runs");
+    return false;
+  }
   std::vector<Cell> cells = Cells(plan);
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (!IsPlainName(cells[i].key)) {
-      fail(cells[i].path, "run key '" + cells[i].key + "' (from the file name) must be letters, digits, '_', '-' or '.'");
-      continue;
+  std::set<std::string> seen;
+  for (const Cell& cell : cells) {
+    if (!IsPlainName(cell.key)) {
+      fail(cell.path, "run key '" + cell.key + "' (from the file name) must be letters, digits, '_', '-' or '.'");
+    } else if (cell.key.size() > kMaxKeyLength) {
+      fail(cell.path, "run key '" + cell.key.substr(0, 20) + "...' is " + std::to_string(cell.key.size()) +
+                          " characters long; a run folder's name holds at most " + std::to_string(kMaxKeyLength));
+    } else if (!seen.insert(cell.key).second) {
+      fail(cell.path, "run key '" + cell.key + "' is used twice (same file name or method listed twice)");
     }
-    for (std::size_t j = 0; j < i; ++j)
-      if (cells[j].key == cells[i].key) {
-        fail(cells[i].path, "run key '" + cells[i].key + "' is used twice (same file name or method listed twice)");
-        break;
-      }
   }
   return !base::HasErrorsSince(*errors, first);
 }

@@ -125,6 +125,19 @@ TEST_CASE("plan errors name the JSON path", "[batch]") {
   CHECK(FirstError(R"({"kgp": "study/1", "tasks": ["wall"], "methods": ["tree"], "seeds": 2})").empty());
 }
 
+TEST_CASE("a plan holds at most 100000 runs with folder names of at most 100 characters", "[batch]") {
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": ["a", "b"], "seeds": 10001})") ==
+        "studies/p.json: /seeds: 10 experiment and method pairs x 10001 seeds: a plan holds at most 100000 runs");
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": ["a", "b"], "seeds": 100000, "methods": ["tree"]})").find(
+            "2 experiment and method pairs x 100000 seeds") != std::string::npos);
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": ["a"], "seeds": 100000, "methods": ["tree"]})").empty());
+  const std::string longName(97, 'x');  // + "_ma" is 100: the longest key
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": [")" + longName + R"("], "methods": ["ma"]})").empty());
+  CHECK(FirstError(R"({"kgp": "study/1", "tasks": [")" + longName + R"("], "methods": ["tree"]})") ==
+        "studies/p.json: /tasks/0: run key 'xxxxxxxxxxxxxxxxxxxx...' is 102 characters long; a run folder's name holds "
+        "at most 100");
+}
+
 TEST_CASE("tasks default to all five methods", "[batch]") {
   StudyPlan plan;
   base::Diagnostics ds;
