@@ -48,13 +48,19 @@ const exp::Stats& Run::RunGeneration() {
   return history_.back();
 }
 
-void Run::RecordBehaviour(exp::Stats* stats) const {
+void Run::RecordBehaviour(exp::Stats* stats) {
   if (def_.task.behaviour == TaskKind::kNone || def_.classifyEvery <= 0) return;
   if ((stats->generation + 1) % def_.classifyEvery != 0) return;
-  ChampionBehaviour behaviour;
-  base::Diagnostics ignored;  // the champion's text comes from the method: always valid
-  if (ClassifyChampion(def_, stats->bestProgram, kClassifySteps, def_.seed, &behaviour, &ignored))
-    stats->behaviour = behaviour.type;
+  auto known = std::find_if(classified_.begin(), classified_.end(),
+                            [&](const Classified& c) { return c.program == stats->bestProgram; });
+  if (known == classified_.end()) {
+    ChampionBehaviour behaviour;
+    base::Diagnostics ignored;  // the champion's text comes from the method: always valid
+    if (!ClassifyChampion(def_, stats->bestProgram, kClassifySteps, def_.seed, &behaviour, &ignored)) return;
+    if (classified_.size() == kClassifiedKept) classified_.pop_back();
+    known = classified_.insert(classified_.begin(), {stats->bestProgram, behaviour.type});
+  }
+  stats->behaviour = known->type;
 }
 
 bool Run::RunSteps(int maxSteps, int* stepsTaken) {

@@ -85,7 +85,16 @@ class Run {
   Run() = default;
   /// Classifies the generation's champion after every classify_every generations (so a run's
   /// statistics do not depend on how many generations it was asked for).
-  void RecordBehaviour(exp::Stats* stats) const;
+  void RecordBehaviour(exp::Stats* stats);
+
+  /// Behaviour types of recently classified champions by program text, newest first. A
+  /// classification depends only on the program and the experiment's fixed parts (test worlds,
+  /// method, seed), and champions often stay champions for generations.
+  struct Classified {
+    std::string program;
+    int type = 0;
+  };
+  static constexpr std::size_t kClassifiedKept = 8;
 
   ExperimentDef def_;
   std::unique_ptr<sim::World> world_;
@@ -94,6 +103,7 @@ class Run {
   std::vector<std::unique_ptr<sim::Controller>> others_;
   std::unique_ptr<exp::Evolution> evolution_;
   std::vector<exp::Stats> history_;
+  std::vector<Classified> classified_;
 };
 
 }  // namespace kgp::exp

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <set>
 #include <string>
 
+#include "core/exp/behaviour.h"
 #include "core/exp/experiment.h"
 #include "core/exp/run.h"
 #include "core/gp/registry.h"
@@ -76,6 +78,25 @@ TEST_CASE("runs classify the champion's behaviour every classify_every generatio
   std::vector<std::string> untyped = small;
   untyped.push_back("task.behaviour=none");
   for (const exp::Stats& s : RunToEnd(LoadAsset("obstacle_tree", untyped))->History()) CHECK(s.behaviour == 0);
+}
+
+TEST_CASE("a champion classified before keeps its type (classifications are remembered exactly)", "[exp]") {
+  // Long evaluations and a small population: champions stay champions for generations.
+  const std::vector<std::string> small = {"evolution.population=8", "evolution.tournament=4",
+                                          "evolution.generations=12", "evolution.steps_per_eval=40",
+                                          "evolution.classify_every=1"};
+  const exp::ExperimentDef def = LoadAsset("wall_adf", small);
+  std::unique_ptr<exp::Run> run = RunToEnd(def);
+  std::set<std::string> champions;
+  for (const exp::Stats& s : run->History()) {
+    INFO("generation " << s.generation);
+    champions.insert(s.bestProgram);
+    exp::ChampionBehaviour fresh;
+    base::Diagnostics ds;
+    REQUIRE(exp::ClassifyChampion(def, s.bestProgram, exp::kClassifySteps, def.seed, &fresh, &ds));
+    CHECK(s.behaviour == fresh.type);
+  }
+  CHECK(champions.size() < run->History().size());  // some were remembered
 }
 
 TEST_CASE("elitism changes the run and is reproducible", "[exp]") {
