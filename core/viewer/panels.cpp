@@ -140,8 +140,13 @@ void DrawMessage(App::Impl& m) {
   const ImGuiIO& io = ImGui::GetIO();
   auto world = m.layout.find("World");
   const ImVec4 area = world != m.layout.end() ? world->second : ImVec4(0, 0, io.DisplaySize.x, io.DisplaySize.y);
-  ImGui::SetNextWindowPos(ImVec2(area.x + area.z * 0.5f, area.y + em * 2.5f), ImGuiCond_Always, ImVec2(0.5f, 0));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(em * 20, 0), ImVec2(std::max(em * 20, area.z - em), io.DisplaySize.y * 0.6f));
+  // Over the world, as wide as a few lines of diagnostics need (on a small screen, as the
+  // screen allows, even if that covers the panels beside the world).
+  const float wrap = std::max(em * 10, std::min(em * 46, io.DisplaySize.x - em * 3));
+  const float half = wrap * 0.5f + em;
+  const float centre = std::clamp(area.x + area.z * 0.5f, half, std::max(half, io.DisplaySize.x - half));
+  ImGui::SetNextWindowPos(ImVec2(centre, area.y + em * 2.5f), ImGuiCond_Always, ImVec2(0.5f, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(em * 12, 0), ImVec2(wrap + em * 2, io.DisplaySize.y * 0.6f));
   if (m.messageFocus) ImGui::SetNextWindowFocus();
   m.messageFocus = false;
   ImGui::SetNextWindowBgAlpha(1.0f);
@@ -150,7 +155,7 @@ void DrawMessage(App::Impl& m) {
   const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("Message", &m.messageOpen, flags)) {
-    ImGui::PushTextWrapPos(std::min(em * 46, area.z - em * 2));
+    ImGui::PushTextWrapPos(wrap);
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
     ImGui::TextUnformatted(m.status.c_str(), m.status.c_str() + m.status.size());
     ImGui::PopStyleColor();
