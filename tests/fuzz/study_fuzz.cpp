@@ -9,6 +9,7 @@
 //     settings, and every shard count partitions the runs.
 // Built by the optional study_fuzz target (clang, -DKGP_BUILD_FUZZERS=ON); the normal build
 // replays the seed corpus through the same function (study_fuzz_replay, a ctest test).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <set>
@@ -97,7 +98,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<BatchRun> runs = kgp::exp::ExpandPlan(plan);
   Require(!runs.empty());
   CheckRuns(plan, runs);
-  CheckBatchJson(plan, runs);
+  // batch.json of the first runs only: a plan may expand to 100,000, whose round trip takes
+  // seconds under the sanitizers (and a few milliseconds natively).
+  CheckBatchJson(plan, std::vector<BatchRun>(runs.begin(), runs.begin() + std::min<std::size_t>(runs.size(), 2000)));
   CheckShards(static_cast<int>(runs.size()));
   return 0;
 }
