@@ -43,12 +43,6 @@ bool IsPlainName(const std::string& name) {
   return true;
 }
 
-std::string Stem(const std::string& path) {
-  std::string name = path.substr(path.find_last_of('/') + 1);
-  std::size_t dot = name.rfind('.');
-  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
-
 // A list of strings at `key`; false (with an error) on anything else.
 bool StringList(base::ObjectReader& r, std::string_view key, std::vector<std::string>* out) {
   const base::Json* v = r.Get(key);
@@ -84,7 +78,7 @@ namespace {
 
 // The key of an experiment file run with `method` ("" = as written).
 std::string KeyOf(const std::string& file, const std::string& method) {
-  return method.empty() ? Stem(file) : Stem(file) + "-" + method;
+  return method.empty() ? FileStem(file) : FileStem(file) + "-" + method;
 }
 
 // One (key, file, method) per cell of the plan, in canonical order.
@@ -105,7 +99,7 @@ std::vector<Cell> Cells(const StudyPlan& plan) {
   for (std::size_t e = 0; e < plan.experiments.size(); ++e) {
     std::string file = JoinFilePath(ParentFolder(plan.file), plan.experiments[e]);
     std::string path = base::JoinPath("/experiments", e);
-    std::string group = SeedGroupOf(Stem(file));
+    std::string group = SeedGroupOf(FileStem(file));
     if (plan.methods.empty()) cells.push_back({KeyOf(file, ""), file, "", group, path});
     for (const std::string& m : plan.methods) cells.push_back({KeyOf(file, m), file, m, group, path});
   }

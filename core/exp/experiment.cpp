@@ -183,6 +183,14 @@ std::string ParentFolder(const std::string& path) {
   return slash == std::string::npos ? "" : path.substr(0, slash);
 }
 
+std::string FileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+std::string FileStem(const std::string& path) {
+  std::string name = FileName(path);
+  std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
 std::string JoinFilePath(const std::string& folder, const std::string& relative) {
   if (folder.empty() || (!relative.empty() && relative[0] == '/')) return relative;
   return folder + "/" + relative;

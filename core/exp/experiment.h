@@ -85,6 +85,10 @@ base::Json ResolvedExperimentJson(const ExperimentDef& def);
 
 /// "a/b/c.json" -> "a/b"; "c.json" -> "".
 std::string ParentFolder(const std::string& path);
+/// "a/b/c.json" -> "c.json".
+std::string FileName(const std::string& path);
+/// "a/b/c.json" -> "c" (a name that starts with its only dot, ".c", is kept whole).
+std::string FileStem(const std::string& path);
 /// Joins a folder and a relative path ("" folder: the path itself; absolute paths stay).
 std::string JoinFilePath(const std::string& folder, const std::string& relative);
 

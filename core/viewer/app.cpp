@@ -31,14 +31,6 @@ constexpr int kShownErrors = 6;                 // errors of a refused load list
 constexpr std::size_t kMaxEditorBytes = std::size_t{1} << 20;  // a refused script shown in the editor
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
-std::string BaseName(const std::string& file) { return file.substr(file.find_last_of('/') + 1); }
-
-// DumpJson for documents that hold text from outside (messages, file names): bytes that are
-// not UTF-8 become U+FFFD instead of making nlohmann throw.
-std::string DumpAnyJson(const base::Json& value) {
-  return value.dump(2, ' ', false, base::Json::error_handler_t::replace) + "\n";
-}
-
 }  // namespace
 
 bool CheckText(std::string_view text, base::Diagnostics* errors) {
@@ -99,7 +91,7 @@ bool App::LoadPreset(const std::string& name) {
 bool App::OpenText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
   if (text.compare(0, kByteOrderMark.size(), kByteOrderMark) == 0)
     return OpenText(text.substr(kByteOrderMark.size()), file, errors);
-  const std::string refused = BaseName(file) + " did not open:";
+  const std::string refused = exp::FileName(file) + " did not open:";
   base::Diagnostics ds;
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) ds.push_back(base::TextError(1, 1, "the file is empty"));
   if (!ds.empty() || !CheckText(text, &ds)) return Refuse(refused, file, ds, errors);
@@ -120,7 +112,7 @@ bool App::Refuse(const std::string& headline, const std::string& file, const bas
   std::string text = headline;
   int count = 0;
   for (const base::Diagnostic& d : ds)
-    if (d.severity == base::Severity::kError && ++count <= kShownErrors) text += "\n" + base::FormatDiagnostic(BaseName(file), d);
+    if (d.severity == base::Severity::kError && ++count <= kShownErrors) text += "\n" + base::FormatDiagnostic(exp::FileName(file), d);
   if (count > kShownErrors) text += "\n... and " + std::to_string(count - kShownErrors) + " more";
   Notify(text, true);
   return false;
@@ -130,7 +122,7 @@ std::string LoadResultJson(bool ok, const std::string& file, const base::Diagnos
   base::Json errors = base::Json::array(), warnings = base::Json::array();
   for (const base::Diagnostic& d : diagnostics)
     (d.severity == base::Severity::kError ? errors : warnings).push_back(base::FormatDiagnostic(file, d));
-  return DumpAnyJson({{"ok", ok}, {"errors", errors}, {"warnings", warnings}});
+  return base::DumpJson({{"ok", ok}, {"errors", errors}, {"warnings", warnings}});
 }
 
 std::string App::ResultsStateJson() const {
@@ -301,7 +293,7 @@ std::string App::StateJson() const {
                   {"experiment", s.experiment}, {"fps", s.fps},                 {"stepsPerSecond", s.stepsPerSecond},
                   {"message", {{"text", s.message}, {"error", s.messageError}}},
                   {"robots", robots},           {"objects", objects}};
-  return DumpAnyJson(j);
+  return base::DumpJson(j);  // replaces bytes that are not UTF-8 (file names, messages)
 }
 
 // [SECTION] Frame ---------------------------------------------------------------------------------

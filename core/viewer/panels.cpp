@@ -244,10 +244,10 @@ void DrawPresets(App& app, App::Impl& m) {
   const std::vector<Preset>& presets = m.host.presets;
   std::string current = "(" + app.Main().Document().name + ")";  // loaded from elsewhere
   for (const Preset& p : presets)
-    if (p.file == m.presetFile) current = p.file.substr(p.file.find_last_of('/') + 1);
+    if (p.file == m.presetFile) current = exp::FileName(p.file);
   if (ImGui::BeginCombo("preset", current.c_str())) {
     for (const Preset& p : presets) {
-      std::string label = p.file.substr(p.file.find_last_of('/') + 1);
+      std::string label = exp::FileName(p.file);
       if (ImGui::Selectable(label.c_str(), p.file == m.presetFile)) app.LoadPreset(p.file);
     }
     ImGui::EndCombo();

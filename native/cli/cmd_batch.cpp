@@ -5,6 +5,7 @@
 
 #include "core/base/json.h"
 #include "core/exp/batch.h"
+#include "core/exp/experiment.h"
 #include "native/cli/batch_runner.h"
 #include "native/cli/cli_common.h"
 #include "native/cli/commands.h"
@@ -51,11 +52,6 @@ struct Options {
   int seeds = 0, generations = 0, jobs = 0;
   bool list = false, quiet = false;
 };
-
-std::string Stem(const std::string& path) {
-  std::string name = path.substr(path.find_last_of('/') + 1);
-  return name.substr(0, name.rfind('.'));
-}
 
 std::vector<std::string> SplitList(const std::string& text) {
   std::vector<std::string> out;
@@ -106,9 +102,9 @@ bool BuildPlan(const Options& o, exp::StudyPlan* plan) {
   }
   if (!havePlan) {
     *plan = implicit;
-    plan->name = Stem(o.files.front());
+    plan->name = exp::FileStem(o.files.front());
   }
-  if (plan->name.empty()) plan->name = Stem(o.files.front());
+  if (plan->name.empty()) plan->name = exp::FileStem(o.files.front());
   return true;
 }
 
@@ -228,7 +224,7 @@ int RunBatch(const Args& argv) {
   if (!CheckBatchExperiments(plan, runs, &generations, &costs)) return kExitBadInput;
 
   BatchOptions opts;
-  opts.outDir = o.out.empty() ? "runs/" + Stem(o.files.front()) : o.out;
+  opts.outDir = o.out.empty() ? "runs/" + exp::FileStem(o.files.front()) : o.out;
   opts.jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
   opts.quiet = o.quiet;
   opts.label = plan.name;

@@ -40,11 +40,6 @@ struct Options {
   bool quiet = false;
 };
 
-std::string Stem(const std::string& path) {
-  std::string name = path.substr(path.find_last_of('/') + 1);
-  return name.substr(0, name.rfind('.'));
-}
-
 std::string ProgressDetail(const exp::Stats& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "gen %d  best %.6g  avg %.6g  entropy %.2f  size %.1f", s.generation, s.bestFitness,
@@ -136,7 +131,7 @@ int RunRun(const Args& argv) {
   std::string file = resuming ? o.resume + "/experiment.json" : o.experiment;
   std::unique_ptr<exp::Run> run = LoadRun("run", file, o.settings);
   if (!run) return kExitBadInput;
-  if (dir.empty()) dir = "runs/" + Stem(o.experiment) + "-seed" + std::to_string(run->Experiment().seed);
+  if (dir.empty()) dir = "runs/" + exp::FileStem(o.experiment) + "-seed" + std::to_string(run->Experiment().seed);
   if (resuming) {
     if (!ResumeFromLastSnapshot("run", run.get(), dir)) return kExitBadInput;
   } else {

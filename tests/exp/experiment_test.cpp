@@ -172,3 +172,15 @@ TEST_CASE("a key repeated in an experiment file is refused", "[exp]") {
   CHECK(FirstError("{\"kgp\": \"experiment/1\", \"world\": \"w.json\",\n \"task\": {\"fitness\": \"t.fit\"}, \"world\": \"w.json\"}") ==
         "exp/e.json:2:32: key 'world' appears twice in this object (first at line 1, column 25)");
 }
+
+TEST_CASE("file paths split into folder, name and stem", "[exp]") {
+  CHECK(exp::ParentFolder("a/b/c.json") == "a/b");
+  CHECK(exp::ParentFolder("c.json").empty());
+  CHECK(exp::FileName("a/b/c.json") == "c.json");
+  CHECK(exp::FileName("c.json") == "c.json");
+  CHECK(exp::FileStem("studies/paper.v2.json") == "paper.v2");
+  CHECK(exp::FileStem("a/notes") == "notes");
+  CHECK(exp::FileStem("a/.hidden") == ".hidden");
+  CHECK(exp::JoinFilePath("a", "/abs/w.json") == "/abs/w.json");
+  CHECK(exp::JoinFilePath("", "w.json") == "w.json");
+}
