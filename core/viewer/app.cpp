@@ -61,14 +61,17 @@ App::App(Host host) : impl_(std::make_unique<Impl>()), main_(std::make_unique<Se
 App::~App() = default;
 
 bool App::LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
+  base::Diagnostics ds;
+  if (!CheckText(text, &ds)) return RefuseExperiment(file, ds, errors);
+  return LoadCheckedExperiment(text, file, errors);
+}
+
+bool App::LoadCheckedExperiment(const std::string& text, const std::string& file, base::Diagnostics* errors) {
   exp::ExperimentDef def;
   base::Diagnostics ds;
-  if (!CheckText(text, &ds) ||
-      !exp::LoadExperiment(text, file, impl_->host.readFile, {}, &def, &ds, base::UnknownKeys::kWarning) ||
-      !main_->Load(def, &ds)) {
-    impl_->loadDiagnostics = ds;
-    return Refuse("The experiment did not load:", file, ds, errors);
-  }
+  if (!exp::LoadExperiment(text, file, impl_->host.readFile, {}, &def, &ds, base::UnknownKeys::kWarning) ||
+      !main_->Load(def, &ds))
+    return RefuseExperiment(file, ds, errors);
   errors->insert(errors->end(), ds.begin(), ds.end());  // warnings (unknown keys)
   impl_->loadDiagnostics = ds;
   impl_->presetFile = file;
@@ -97,13 +100,18 @@ bool App::OpenText(const std::string& text, const std::string& file, base::Diagn
   if (!ds.empty() || !CheckText(text, &ds)) return Refuse(refused, file, ds, errors);
   base::Json parsed;
   const ResultsKind kind = SniffResults(text, &parsed);
-  if (kind == ResultsKind::kNone) return LoadExperimentText(text, file, errors);
+  if (kind == ResultsKind::kNone) return LoadCheckedExperiment(text, file, errors);
   auto results = std::make_unique<Results>();
   if (!results->Load(kind, text, parsed, file, &ds)) return Refuse(refused, file, ds, errors);
   impl_->results = std::move(results);
   impl_->resultsOpen = impl_->resultsFocus = true;
   Notify("Opened " + file + " in the Results window (the run goes on behind it)");
   return true;
+}
+
+bool App::RefuseExperiment(const std::string& file, const base::Diagnostics& ds, base::Diagnostics* errors) {
+  impl_->loadDiagnostics = ds;  // the Experiment panel lists them
+  return Refuse("The experiment did not load:", file, ds, errors);
 }
 
 bool App::Refuse(const std::string& headline, const std::string& file, const base::Diagnostics& ds,

@@ -138,9 +138,13 @@ class App {
 
  private:
   void AfterLoad();
+  /// LoadExperimentText for text that CheckText has passed.
+  bool LoadCheckedExperiment(const std::string& text, const std::string& file, base::Diagnostics* errors);
   /// Records a refused load: its errors go to `errors` and, under `headline`, to Notify.
   bool Refuse(const std::string& headline, const std::string& file, const base::Diagnostics& ds,
               base::Diagnostics* errors);
+  /// Refuse for an experiment, whose errors the Experiment panel lists as well.
+  bool RefuseExperiment(const std::string& file, const base::Diagnostics& ds, base::Diagnostics* errors);
   /// The sessions the controls drive: the main run, or in compare mode every method's run.
   std::vector<Session*> Driven() const;
   int LeadGeneration() const;
