@@ -70,7 +70,10 @@ Outcome RunOne(Shared& s, const exp::BatchRun& r, int generations) {
                               "remove it or choose another --out");
       return Outcome::kFailed;
     }
-    if (RunFolderFinished(dir, generations)) return Outcome::kSkipped;
+    if (RunFolderFinished(dir, generations)) {
+      RemoveRunTemporaries(dir);  // what a killed writer may have left
+      return Outcome::kSkipped;
+    }
     if (!ResumeFromLastSnapshot("batch", run.get(), dir)) return Outcome::kFailed;
   } else {
     if (!MakeRunFolder("batch", dir)) return Outcome::kFailed;

@@ -58,9 +58,13 @@ bool MakeRunFolder(std::string_view command, const std::string& dir) {
     PrintError(command, error);
     return false;
   }
-  RemoveTemporaryFiles(dir);  // a run killed while writing its first file
-  RemoveTemporaryFiles(dir + "/snapshots");
+  RemoveRunTemporaries(dir);  // a run killed while writing its first file
   return true;
+}
+
+void RemoveRunTemporaries(const std::string& dir) {
+  RemoveTemporaryFiles(dir);
+  RemoveTemporaryFiles(dir + "/snapshots");
 }
 
 bool WriteExperimentFile(std::string_view command, const exp::Run& run, const std::string& dir) {
@@ -93,8 +97,7 @@ std::string NewestSnapshot(const std::string& dir) {
 }
 
 bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::string& dir) {
-  RemoveTemporaryFiles(dir);  // what a killed writer left: never an output
-  RemoveTemporaryFiles(dir + "/snapshots");
+  RemoveRunTemporaries(dir);
   const std::string newest = NewestSnapshot(dir);
   if (newest.empty()) {
     run->Start();  // interrupted before the first snapshot: start over
@@ -114,15 +117,17 @@ bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::
 int EvolveInFolder(std::string_view command, exp::Run* run, const std::string& dir,
                    const std::function<void(const exp::Stats&)>& onGeneration) {
   const int every = run->Experiment().snapshotEvery;
+  bool outputsWritten = false;  // by the last generation
   while (!run->Finished()) {
     const exp::Stats& s = run->RunGeneration();
     if (onGeneration) onGeneration(s);
-    if (every > 0 && run->Generation() % every == 0 &&
+    outputsWritten = every > 0 && run->Generation() % every == 0;
+    if (outputsWritten &&
         (!WriteJsonFile(command, dir + "/snapshots/" + SnapshotName(run->Generation()), run->Snapshot()) ||
          !WriteRunOutputs(command, *run, dir)))
       return kExitFailure;
   }
-  return WriteRunOutputs(command, *run, dir) ? kExitOk : kExitFailure;
+  return outputsWritten || WriteRunOutputs(command, *run, dir) ? kExitOk : kExitFailure;
 }
 
 }  // namespace kgp::cli

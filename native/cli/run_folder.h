@@ -50,6 +50,8 @@ std::unique_ptr<exp::Run> LoadRun(std::string_view command, const std::string& f
 /// Creates `dir` and `dir/snapshots` (removing temporaries a killed first write left); false
 /// after reporting the error.
 bool MakeRunFolder(std::string_view command, const std::string& dir);
+/// Removes what a killed writer left in run folder `dir` and its snapshots (never an output).
+void RemoveRunTemporaries(const std::string& dir);
 
 /// Writes experiment.json, the resolved experiment; false after reporting the error.
 bool WriteExperimentFile(std::string_view command, const exp::Run& run, const std::string& dir);
@@ -63,7 +65,8 @@ bool WriteRunOutputs(std::string_view command, const exp::Run& run, const std::s
 bool ResumeFromLastSnapshot(std::string_view command, exp::Run* run, const std::string& dir);
 
 /// Runs the remaining generations, writing a snapshot and the outputs every
-/// evolution.snapshot_every generations and the outputs at the end. `onGeneration` (may be
+/// evolution.snapshot_every generations and the outputs at the end (once: not again when the
+/// last generation wrote them). `onGeneration` (may be
 /// empty) sees each generation's statistics. Returns an exit code (0, or 1 on a write error).
 int EvolveInFolder(std::string_view command, exp::Run* run, const std::string& dir,
                    const std::function<void(const exp::Stats&)>& onGeneration);

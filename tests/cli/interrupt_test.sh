@@ -79,6 +79,11 @@ run batch "${plan[@]}" --out "$tmp/batch"
 check "batch: the same command after kills and SIGINT finishes" $(ok $rc)
 check "batch: ... with byte-identical folders and no temporary" $([ -z "$(temporaries "$tmp/batch")" ] &&
   diff -r "$tmp/batch-whole" "$tmp/batch" >/dev/null && echo 0 || echo 1)
+echo 'generation,best' >"$tmp/batch/obstacle_tree/seed-0/.stats.csv.tmp-4242"
+echo '{"truncated' >"$tmp/batch/obstacle_tree/seed-1/snapshots/.gen-000006.json.tmp-4242"
+run batch "${plan[@]}" --out "$tmp/batch"
+check "batch: finished runs are skipped and lose what a killed writer left" $([ $rc = 0 ] && [ -z "$(temporaries "$tmp/batch")" ] &&
+  diff -r "$tmp/batch-whole" "$tmp/batch" >/dev/null && echo 0 || echo 1)
 
 # --- outputs that are not regular files
 run sim --steps 50 --trace /dev/null
