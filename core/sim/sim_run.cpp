@@ -64,6 +64,7 @@ SimSummary RunSimulation(World& world, std::vector<std::unique_ptr<Controller>>&
   s.seconds = steps * world.StepSeconds();
   s.physicsSteps = world.Counters().physicsSteps;
   s.physicsRobotSteps = world.Counters().physicsRobotSteps;
+  s.contactRobotSteps = world.Counters().contactRobotSteps;
   for (std::size_t i = 0; i < n; ++i) {
     const RobotState& r = world.Robot(world.RobotAt(i));
     s.robots.push_back({controllers[i]->Name(), r.distance, r.collisions, r.pose, coverage[i].Fraction()});
@@ -85,6 +86,7 @@ base::Json SummaryToJson(const SimSummary& s) {
   return {{"steps", s.steps},
           {"seconds", s.seconds},
           {"physics_steps", s.physicsSteps},
+          {"contact_robot_steps", s.contactRobotSteps},
           {"state_hash", base::ToHex64(s.stateHash)},
           {"robots", robots}};
 }

@@ -29,6 +29,7 @@ struct SimSummary {
   double seconds = 0;               ///< simulated time
   std::int64_t physicsSteps = 0;    ///< steps that needed Box2D
   std::int64_t physicsRobotSteps = 0;  ///< robot-steps Box2D integrated
+  std::int64_t contactRobotSteps = 0;  ///< robot-steps moved with the analytic contact model
   std::vector<RobotSummary> robots;
   std::uint64_t stateHash = 0;      ///< World::StateHash() at the end
 };

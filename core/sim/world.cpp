@@ -7,6 +7,7 @@
 #include "core/base/assert.h"
 #include "core/base/det_math.h"
 #include "core/base/hash.h"
+#include "core/sim/detail/contact.h"
 #include "core/sim/detail/physics.h"
 #include "core/sim/detail/world_impl.h"
 
@@ -15,9 +16,18 @@ namespace {
 
 constexpr double kTouchToleranceMm = 0.5;  // a body this close to another counts as touching
 constexpr double kSafetyMarginMm = 1.0;    // free-space shortcut only with this much room to spare
-constexpr double kContactStepMm = 1.0;     // longest move of a robot in one Box2D sub-step
+constexpr double kPhysicsMoveMm = 1.0;     // longest move of a robot in one Box2D sub-step
+constexpr double kContactMoveMm = 5.0;     // longest move in one sub-step of the contact model
 
 double Clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+// The world's sub-steps per control step, or more if a robot at `speed` would otherwise move
+// farther than `longestMove` in one.
+int Substeps(const WorldDef& def, double speed, double longestMove) {
+  const int substeps = def.substeps < 1 ? 1 : def.substeps;
+  const int fine = static_cast<int>(std::ceil(speed * def.stepMs * 0.001 / longestMove));
+  return fine > substeps ? fine : substeps;
+}
 
 }  // namespace
 
@@ -202,86 +212,124 @@ void World::ApplyMotorNoise() {
   }
 }
 
-// Box2D is needed only where a body could touch another during this step: a robot whose
-// travel (at most |speed| dt) reaches within the safety margin of a wall or an object, two
-// robots whose reaches meet, a box still sliding. Those robots are integrated by Box2D; the
-// others, which nothing can reach this step, are integrated directly (several times faster).
-// The choice depends only on the state, so it is deterministic like everything else.
-bool World::PlanPhysics() {
+// Each robot's way of moving this step depends on what its travel (at most |speed| dt) could
+// reach, with a safety margin: nothing → the free-space integration; only walls and static
+// obstacles → the analytic contact model; a movable box, a sliding box's reach or another
+// robot's reach → Box2D, for bodies that push each other. The free and contact paths move a
+// robot that touches nothing identically. The choice depends only on the state, so it is
+// deterministic like everything else. Returns true if Box2D must step.
+bool World::PlanMotion() {
   Impl& w = *impl_;
   const double dt = StepSeconds();
   bool boxMoving = false;
   for (const ObjectSlot& o : w.objects)
     if (o.alive && o.def.type == ObjectType::kBox && w.physics->IsMoving(o.body)) boxMoving = true;
-  bool any = boxMoving;
-  for (std::size_t a = 0; a < robotOrder_.size(); ++a) {
-    RobotSlot& ra = w.robots[robotOrder_[a].index];
-    double reachA = std::fabs(ra.speed) * dt;
-    // A sliding box moves no faster than a robot pushed it: allow it a robot's full reach.
-    double boxReach = boxMoving ? w.gatherRadius - w.radius : 0;
-    ra.usesPhysics = false;
-    if (ra.clearance < reachA + boxReach + kSafetyMarginMm) ra.usesPhysics = true;
+  // A sliding box moves no faster than a robot pushed it: allow it a robot's full reach.
+  const double boxReach = boxMoving ? w.gatherRadius - w.radius : 0;
+  for (RobotId id : robotOrder_) {
+    RobotSlot& r = w.robots[id.index];
+    double reach = std::fabs(r.speed) * dt + kSafetyMarginMm;
+    r.motion = RobotMotion::kFree;
+    if (r.clearance < reach) r.motion = RobotMotion::kContact;
+    if (r.boxClearance < reach + boxReach) r.motion = RobotMotion::kPhysics;
   }
+  bool any = boxMoving;
   for (std::size_t a = 0; a < robotOrder_.size(); ++a) {
     RobotSlot& ra = w.robots[robotOrder_[a].index];
     double reachA = std::fabs(ra.speed) * dt;
     for (std::size_t b = a + 1; b < robotOrder_.size(); ++b) {
       RobotSlot& rb = w.robots[robotOrder_[b].index];
       double gap = Length(ra.state.pose.pos - rb.state.pose.pos) - 2 * w.radius;
-      if (gap < reachA + std::fabs(rb.speed) * dt + kSafetyMarginMm) ra.usesPhysics = rb.usesPhysics = true;
+      if (gap < reachA + std::fabs(rb.speed) * dt + kSafetyMarginMm)
+        ra.motion = rb.motion = RobotMotion::kPhysics;
     }
-    any = any || ra.usesPhysics;
+    any = any || ra.motion == RobotMotion::kPhysics;
   }
   return any;
 }
 
-// Both integrators use the same scheme (velocity along the heading at the start of each
+// All three paths use the same scheme (velocity along the heading at the start of each
 // sub-step, then the turn), so a robot moves the same way whichever path a step takes.
+static void AdvancePose(double speed, double turnRate, double h, Pose* p) {
+  Rot r = MakeRot(p->heading);
+  p->pos.x += speed * r.c * h;
+  p->pos.y += speed * r.s * h;
+  p->heading += turnRate * h;
+}
+
 void World::MoveKinematic(std::size_t slot, double h, int substeps) {
   RobotSlot& s = impl_->robots[slot];
-  Pose& p = s.state.pose;
-  for (int i = 0; i < substeps; ++i) {
-    Rot r = MakeRot(p.heading);
-    p.pos.x += s.speed * r.c * h;
-    p.pos.y += s.speed * r.s * h;
-    p.heading += s.turnRate * h;
-  }
-  p.heading = base::WrapAngle(p.heading);
+  for (int i = 0; i < substeps; ++i) AdvancePose(s.speed, s.turnRate, h, &s.state.pose);
+  s.state.pose.heading = base::WrapAngle(s.state.pose.heading);
   s.bodyStale = true;
 }
 
-// Robots flagged by PlanPhysics move in Box2D; the others are parked there where they stand
-// (asleep, as obstacles nothing will reach) and move by kinematics.
-void World::MovePhysics(double h, int substeps, std::vector<char>* touched) {
+// The free-space scheme with the disc projected out of the static shapes after every
+// sub-step (detail/contact.h). Sub-steps are the world's, more if the robot is so fast that
+// it would move more than kContactMoveMm in one: a move shorter than the radius cannot skip
+// over a shape.
+void World::MoveWithContacts(std::size_t slot, std::vector<char>* touched) {
   Impl& w = *impl_;
+  RobotSlot& s = w.robots[slot];
+  Pose& p = s.state.pose;
+  std::vector<Solid>& solids = w.scratchSolids;
+  GatherSolids(w, def_, p.pos, w.gatherRadius, static_cast<int>(slot), false, &solids);
+  const int substeps = Substeps(def_, std::fabs(s.speed), kContactMoveMm);
+  const double h = StepSeconds() / substeps;
+  for (int i = 0; i < substeps; ++i) {
+    Vec2 previous = p.pos;
+    AdvancePose(s.speed, s.turnRate, h, &p);
+    if (ResolveStaticContacts(def_.size, w.radius, solids, previous, &p.pos)) (*touched)[slot] = 1;
+  }
+  p.heading = base::WrapAngle(p.heading);
+  s.bodyStale = true;
+  ++counters_.contactRobotSteps;
+}
+
+// Robots planned for Box2D move there in sub-steps short enough that none moves more than
+// kPhysicsMoveMm in one (Box2D finds contacts only once bodies overlap, so penetration stays
+// shallow); the others are parked where they stand (asleep, as obstacles nothing will reach)
+// and move afterwards by their own path.
+void World::MovePhysics(std::vector<char>* touched) {
+  Impl& w = *impl_;
+  double fastest = 0;
   for (RobotId id : robotOrder_) {
     RobotSlot& s = w.robots[id.index];
-    if (s.usesPhysics && (s.bodyStale || s.parked)) w.physics->SetPose(s.body, s.state.pose);
-    if (!s.usesPhysics && (s.bodyStale || !s.parked)) w.physics->Park(s.body, s.state.pose);
-    s.parked = !s.usesPhysics;
+    const bool inPhysics = s.motion == RobotMotion::kPhysics;
+    if (inPhysics && (s.bodyStale || s.parked)) w.physics->SetPose(s.body, s.state.pose);
+    if (!inPhysics && (s.bodyStale || !s.parked)) w.physics->Park(s.body, s.state.pose);
+    s.parked = !inPhysics;
     s.bodyStale = false;
+    if (inPhysics) fastest = Max(fastest, std::fabs(s.speed));
   }
-  for (int i = 0; i < substeps; ++i) {
+  const int n = Substeps(def_, fastest, kPhysicsMoveMm);
+  const double h = StepSeconds() / n;
+  for (int i = 0; i < n; ++i) {
     for (RobotId id : robotOrder_) {
       const RobotSlot& s = w.robots[id.index];
-      if (!s.usesPhysics) continue;
+      if (s.motion != RobotMotion::kPhysics) continue;
       Rot r = MakeRot(w.physics->GetPose(s.body).heading);
       w.physics->SetVelocity(s.body, {s.speed * r.c, s.speed * r.s}, s.turnRate);
     }
     w.physics->Step(h);
-    for (RobotId id : robotOrder_)
-      if (w.robots[id.index].usesPhysics && w.physics->IsTouching(w.robots[id.index].body)) (*touched)[id.index] = 1;
+    for (RobotId id : robotOrder_) {
+      const RobotSlot& s = w.robots[id.index];
+      if (s.motion == RobotMotion::kPhysics && w.physics->IsTouching(s.body)) (*touched)[id.index] = 1;
+    }
   }
   for (RobotId id : robotOrder_) {
     RobotSlot& s = w.robots[id.index];
-    if (!s.usesPhysics) {
-      MoveKinematic(id.index, h, substeps);
-      continue;
-    }
+    if (s.motion != RobotMotion::kPhysics) continue;
     s.state.pose = w.physics->GetPose(s.body);
     s.state.pose.heading = base::WrapAngle(s.state.pose.heading);
     ++counters_.physicsRobotSteps;
   }
+  SyncBoxes();
+}
+
+// Copies the boxes' poses from Box2D into their definitions and shapes.
+void World::SyncBoxes() {
+  Impl& w = *impl_;
   for (std::size_t k = 0; k < w.objects.size(); ++k) {
     ObjectSlot& o = w.objects[k];
     if (!o.alive || o.def.type != ObjectType::kBox) continue;
@@ -302,6 +350,10 @@ void World::Observe(std::size_t slot, bool touched) {
   double toObjects = 0, toAnything = 0;
   Clearances(s.state.pose.pos, w.radius, def_.size, solids, &toObjects, &toAnything);
   s.clearance = Min(toObjects, w.gatherRadius - w.radius);
+  s.boxClearance = w.gatherRadius - w.radius;
+  for (const Solid& solid : solids)
+    if (solid.object >= 0 && w.objects[solid.object].def.type == ObjectType::kBox)
+      s.boxClearance = Min(s.boxClearance, DistanceToRect(s.state.pose.pos, solid.rect) - w.radius);
   s.state.collided = touched || toAnything <= kTouchToleranceMm;
   double ir[kSensorCount], light[kSensorCount];
   SenseRaw(w, def_, s.state.pose, static_cast<int>(slot), solids, ir, light);
@@ -318,7 +370,7 @@ void World::FinishStep(const std::vector<char>& touched) {
 
 void World::Step() {
   Impl& w = *impl_;
-  const int substeps = def_.substeps < 1 ? 1 : def_.substeps;
+  const int substeps = Substeps(def_, 0, 1);
   const double h = StepSeconds() / substeps;
   ApplyMotorNoise();
   std::vector<Pose>& before = w.scratchPoses;
@@ -326,17 +378,14 @@ void World::Step() {
   for (RobotId id : robotOrder_) before.push_back(w.robots[id.index].state.pose);
   std::vector<char>& touched = w.scratchTouched;
   touched.assign(w.robots.size(), 0);
-  if (PlanPhysics()) {
-    // Box2D finds contacts only once bodies overlap, so near contacts it takes sub-steps short
-    // enough that no robot moves more than kContactStepMm in one (penetration stays shallow).
-    double fastest = 0;
-    for (RobotId id : robotOrder_) fastest = Max(fastest, std::fabs(w.robots[id.index].speed));
-    int fine = static_cast<int>(std::ceil(fastest * StepSeconds() / kContactStepMm));
-    int physicsSubsteps = fine > substeps ? fine : substeps;
-    MovePhysics(StepSeconds() / physicsSubsteps, physicsSubsteps, &touched);
+  if (PlanMotion()) {
+    MovePhysics(&touched);
     ++counters_.physicsSteps;
-  } else {
-    for (RobotId id : robotOrder_) MoveKinematic(id.index, h, substeps);
+  }
+  for (RobotId id : robotOrder_) {
+    RobotMotion motion = w.robots[id.index].motion;
+    if (motion == RobotMotion::kFree) MoveKinematic(id.index, h, substeps);
+    if (motion == RobotMotion::kContact) MoveWithContacts(id.index, &touched);
   }
   for (std::size_t i = 0; i < robotOrder_.size(); ++i) {
     RobotState& r = w.robots[robotOrder_[i].index].state;

@@ -59,6 +59,7 @@ struct WorldCounters {
   std::int64_t steps = 0;
   std::int64_t physicsSteps = 0;  ///< steps that needed Box2D (a contact was possible)
   std::int64_t physicsRobotSteps = 0;  ///< robot-steps integrated by Box2D
+  std::int64_t contactRobotSteps = 0;  ///< robot-steps moved with the analytic contact model
 };
 
 class Physics;
@@ -148,9 +149,11 @@ class World {
   void ApplyState(StagedState&& staged);
   void RefreshAfterEdit();
   void ApplyMotorNoise();
-  bool PlanPhysics();
+  bool PlanMotion();
   void MoveKinematic(std::size_t slot, double h, int substeps);
-  void MovePhysics(double h, int substeps, std::vector<char>* touched);
+  void MoveWithContacts(std::size_t slot, std::vector<char>* touched);
+  void MovePhysics(std::vector<char>* touched);
+  void SyncBoxes();
   void FinishStep(const std::vector<char>& touched);
   void Observe(std::size_t slot, bool touched);
   void MeasureMotion(const Pose& before, RobotState* r) const;

@@ -20,7 +20,7 @@ check "unknown option exits 2" $([ $rc = 2 ] && grep -q "unknown argument '--bog
 # --- kgp sim: the golden run (same hash natively and in WebAssembly)
 run sim --world assets/worlds/default.json --steps 3000 --seed 7 --json
 check "kgp sim --json exits 0" $([ $rc = 0 ] && echo 0 || echo 1)
-check "kgp sim golden state hash" $(grep -q '"state_hash":"35eb713c7b2ef3b2"' <<<"$out" && echo 0 || echo 1)
+check "kgp sim golden state hash" $(grep -q '"state_hash":"0e027aba3b587949"' <<<"$out" && echo 0 || echo 1)
 run sim --world assets/worlds/default.json --steps 3000 --seed 7
 check "kgp sim text summary" $(grep -q "robot 0 (braitenberg): distance" <<<"$out" && echo 0 || echo 1)
 

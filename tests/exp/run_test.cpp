@@ -55,8 +55,8 @@ TEST_CASE("golden hashes of short runs per method", "[exp][golden]") {
                                           "evolution.steps_per_eval=5"};
   std::vector<std::string> tree = small, linear = small;
   linear.push_back("method.name=linear");
-  CHECK(StatsHash(LoadAsset("obstacle_tree", tree)) == "fe3a4a51e1294e1c");
-  CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "4d50e64c4bd2862c");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", tree)) == "a137e390ac4f3237");
+  CHECK(StatsHash(LoadAsset("obstacle_tree", linear)) == "742daa9f93b592e2");
 }
 
 TEST_CASE("runs classify the champion's behaviour every classify_every generations", "[exp]") {
@@ -104,7 +104,7 @@ TEST_CASE("elitism changes the run and is reproducible", "[exp]") {
                                             "evolution.steps_per_eval=5", "evolution.elitism=true"};
   std::string once = StatsHash(LoadAsset("obstacle_tree", elitist));
   CHECK(once == StatsHash(LoadAsset("obstacle_tree", elitist)));
-  CHECK(once != "fe3a4a51e1294e1c");  // the same run without elitism
+  CHECK(once != "a137e390ac4f3237");  // the same run without elitism
 }
 
 TEST_CASE("a run resumed from a snapshot ends like an uninterrupted run", "[exp]") {

@@ -604,5 +604,5 @@ TEST_CASE("an ARL run resumed from a snapshot ends like an uninterrupted run", "
 TEST_CASE("golden hash of a short ARL run", "[gp][arl][golden]") {
   std::unique_ptr<exp::Run> run = exp::testing::RunToEnd(exp::testing::LoadAsset("obstacle_tree", kShortRun));
   REQUIRE(run->History().back().method.epochs > 0);
-  CHECK(exp::testing::RunHash(*run) == "860d3be83adb721d");
+  CHECK(exp::testing::RunHash(*run) == "9a8cce0639ab7a0e");
 }

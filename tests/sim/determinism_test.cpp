@@ -35,9 +35,28 @@ TEST_CASE("the same world and seed give the same run", "[sim][golden]") {
 // would no longer replay across platforms (or the simulation changed on purpose: update it).
 TEST_CASE("golden hash of a 10 000-step multi-robot run with noise on", "[sim][golden]") {
   SimSummary s = MultiRobotRun(2026, 10000);
+  INFO("contact robot-steps " << s.contactRobotSteps);
+  CHECK(s.contactRobotSteps > 100);  // the run exercises the contact model, not only free space
+  CHECK(base::ToHex64(s.stateHash) == "39c76fb73e532630");
+}
+
+// Bodies pushing each other, which Box2D simulates: a robot pushes the default world's box
+// into a brick while two others drive head on into each other.
+TEST_CASE("golden hash of robots pushing a box and each other", "[sim][golden]") {
+  WorldDef def;
+  base::Diagnostics ds;
+  REQUIRE(ParseWorld(ReadText(SourcePath("assets/worlds/default.json")), &def, &ds));
+  def.robots = {{{420, 390}, 0}, {{80, 120}, 0}, {{260, 130}, 180}};
+  World world(def, 5);
+  std::vector<std::unique_ptr<Controller>> controllers;
+  controllers.push_back(MakeConstant({8, 8}));
+  controllers.push_back(MakeConstant({5, 5}));
+  controllers.push_back(MakeConstant({6, 4}));
+  SimSummary s = RunSimulation(world, controllers, 600);
   INFO("physics steps " << s.physicsSteps);
-  CHECK(s.physicsSteps > 100);  // the run exercises Box2D, not only the free-space shortcut
-  CHECK(base::ToHex64(s.stateHash) == "dcf3007205ec9d2b");
+  CHECK(s.physicsSteps > 300);
+  CHECK(s.robots[0].collisions > 100);
+  CHECK(base::ToHex64(s.stateHash) == "245ddb3da7f8b03f");
 }
 
 TEST_CASE("the Braitenberg avoider drives around the default world with few collisions", "[sim]") {

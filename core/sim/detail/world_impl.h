@@ -24,6 +24,11 @@ struct Solid {
   int robot = -1;   ///< robot slot, or -1 for an object
 };
 
+/// How a robot moves in one step: by the free-space integration (nothing within reach), with
+/// the analytic contact model (only static geometry within reach, detail/contact.h), or in
+/// Box2D (a box or another robot within reach).
+enum class RobotMotion { kFree, kContact, kPhysics };
+
 struct ObjectSlot {
   ObjectDef def;
   Solid solid;          ///< valid for obstacles
@@ -39,11 +44,12 @@ struct RobotSlot {
   bool alive = false;
   int body = -1;
   bool bodyStale = false;  ///< moved by kinematics since the physics body was last set
-  bool usesPhysics = false;  ///< this step is integrated by Box2D (a contact is possible)
+  RobotMotion motion = RobotMotion::kFree;  ///< how this step moves the robot (World::PlanMotion)
   bool parked = false;       ///< its Box2D body sleeps where the robot stood at the last park
   base::Rng motorRng, irRng, lightRng;
   double speed = 0, turnRate = 0;  ///< this step's forward speed (mm/s) and turn rate (rad/s)
-  double clearance = 0;            ///< body to nearest wall/object (not robots), mm, after the step
+  double clearance = 0;     ///< body to the nearest wall or object (not robots), mm, after the step
+  double boxClearance = 0;  ///< body to the nearest movable box, mm, after the step
 };
 
 /// A uniform grid over the arena listing the static obstacles whose bounds touch each cell.
