@@ -1,6 +1,8 @@
 // kgp bench study: the paper's study (assets/studies/paper.json) at a small seed and generation
 // count, run end to end (files included) with 1 and with 2 workers; reports runs per second,
-// the 1 -> 2 job scaling and the projected time of the full study at 30 seeds.
+// the 1 -> 2 job scaling and the projected time of the full study at 30 seeds. Then the
+// baseline workload: three fixed, self-contained experiments (assets/bench/) of 15
+// generations each, the yardstick docs/batch.md compares releases with.
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +49,33 @@ bool SameResults(const std::vector<exp::BatchRun>& runs, const std::string& a, c
         return false;
     }
   return true;
+}
+
+// The baseline workload's wall-clock seconds, the minimum of `repeats` runs with one job; -1
+// if it could not run.
+double BaselineSeconds(const std::string& tmp, int repeats) {
+  exp::StudyPlan plan;
+  plan.name = "baseline";
+  for (const char* name : {"light_tree", "obstacle_arl", "wall_adf"}) {
+    std::string file = FindAsset(std::string("bench/") + name + ".json");
+    if (file.empty()) return -1;
+    plan.experiments.push_back(file);
+  }
+  plan.seeds = 1;
+  plan.settings = {"evolution.generations=15"};
+  std::vector<exp::BatchRun> runs = exp::ExpandPlan(plan);
+  std::vector<int> gens, all = {0, 1, 2};
+  if (!CheckBatchExperiments(plan, runs, &gens)) return -1;
+  double best = -1;
+  for (int r = 0; r < repeats; ++r) {
+    BatchOptions opts;
+    opts.outDir = tmp + "/baseline" + std::to_string(r);
+    opts.quiet = true;
+    BatchOutcome o = ExecuteBatch(runs, gens, all, opts);
+    if (!o.failed.empty()) return -1;
+    if (best < 0 || o.seconds < best) best = o.seconds;
+  }
+  return best;
 }
 
 }  // namespace
@@ -96,6 +125,7 @@ int BenchStudy(int seeds, int generations) {
   std::printf("  slowest run %s: %.2f s of %.2f s (no job count finishes sooner)\n", runs[slowest].key.c_str(),
               one.runSeconds[slowest], one.seconds);
   bool same = SameResults(runs, tmp + "/jobs1", tmp + "/jobs2");
+  double baseline = BaselineSeconds(tmp, 3);
   RemoveTree(tmp);
   double speedup = one.seconds / two.seconds;
   std::printf("  scaling 1 -> 2 jobs: %.2fx (%.0f%% parallel efficiency); results identical: %s\n", speedup,
@@ -110,6 +140,12 @@ int BenchStudy(int seeds, int generations) {
               FormatDuration(serial / speedup).c_str());
   std::printf("  (extrapolated linearly from %d generations per run; programs that grow or shrink make it\n"
               "  approximate: --generations 100 times the plan's real runs)\n", generations);
+  if (baseline < 0) {
+    PrintError("bench", "the baseline workload (assets/bench/) could not run");
+    return kExitFailure;
+  }
+  std::printf("baseline workload (assets/bench/: light_tree, obstacle_arl, wall_adf, 15 generations each,\n"
+              "  1 job, files written): %.2f s (min of 3)\n", baseline);
   return same ? kExitOk : kExitFailure;
 }
 
