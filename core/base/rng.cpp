@@ -20,32 +20,10 @@ Rng Rng::FromState(State s) {
   return r;
 }
 
-std::uint32_t Rng::Next32() {
-  std::uint64_t old = state_;
-  state_ = old * 6364136223846793005ULL + increment_;
-  auto xorshifted = static_cast<std::uint32_t>(((old >> 18) ^ old) >> 27);
-  auto rot = static_cast<std::uint32_t>(old >> 59);
-  return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
-}
-
 std::uint64_t Rng::Next64() {
   std::uint64_t hi = Next32();
   std::uint64_t lo = Next32();
   return (hi << 32) | lo;
-}
-
-std::uint32_t UniformInt(Rng& rng, std::uint32_t bound) {
-  if (bound <= 1) return 0;
-  std::uint64_t m = static_cast<std::uint64_t>(rng.Next32()) * bound;
-  auto low = static_cast<std::uint32_t>(m);
-  if (low < bound) {
-    std::uint32_t threshold = (0u - bound) % bound;
-    while (low < threshold) {
-      m = static_cast<std::uint64_t>(rng.Next32()) * bound;
-      low = static_cast<std::uint32_t>(m);
-    }
-  }
-  return static_cast<std::uint32_t>(m >> 32);
 }
 
 std::int32_t UniformIntRange(Rng& rng, std::int32_t lo, std::int32_t hi) {
@@ -60,11 +38,6 @@ double Uniform01(Rng& rng) {
 
 double UniformReal(Rng& rng, double lo, double hi) {
   double u = Uniform01(rng);
-  return lo + (hi - lo) * u;
-}
-
-double UniformNoise(Rng& rng, double lo, double hi) {
-  double u = static_cast<double>(rng.Next32()) * (1.0 / 4294967296.0);
   return lo + (hi - lo) * u;
 }
 

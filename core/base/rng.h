@@ -19,8 +19,14 @@ class Rng {
   /// A generator on stream `stream` (any value; streams are independent) from `seed`.
   explicit Rng(std::uint64_t seed = 0x853c49e6748fea9bULL, std::uint64_t stream = 0xda3e39cb94b95bdbULL);
 
-  /// Next 32 uniformly distributed bits.
-  std::uint32_t Next32();
+  /// Next 32 uniformly distributed bits (inline: the sensor noise draws 16 per robot-step).
+  std::uint32_t Next32() {
+    std::uint64_t old = state_;
+    state_ = old * 6364136223846793005ULL + increment_;
+    auto xorshifted = static_cast<std::uint32_t>(((old >> 18) ^ old) >> 27);
+    auto rot = static_cast<std::uint32_t>(old >> 59);
+    return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
+  }
   /// Next 64 bits (two draws).
   std::uint64_t Next64();
 
@@ -36,7 +42,19 @@ class Rng {
 };
 
 /// Uniform integer in [0, bound), bound >= 1 (Lemire's multiply-and-reject: unbiased).
-std::uint32_t UniformInt(Rng& rng, std::uint32_t bound);
+inline std::uint32_t UniformInt(Rng& rng, std::uint32_t bound) {
+  if (bound <= 1) return 0;
+  std::uint64_t m = static_cast<std::uint64_t>(rng.Next32()) * bound;
+  auto low = static_cast<std::uint32_t>(m);
+  if (low < bound) {
+    std::uint32_t threshold = (0u - bound) % bound;
+    while (low < threshold) {
+      m = static_cast<std::uint64_t>(rng.Next32()) * bound;
+      low = static_cast<std::uint32_t>(m);
+    }
+  }
+  return static_cast<std::uint32_t>(m >> 32);
+}
 /// Uniform integer in [lo, hi], lo <= hi.
 std::int32_t UniformIntRange(Rng& rng, std::int32_t lo, std::int32_t hi);
 /// Uniform double in [0, 1) with 53 random bits.
@@ -44,7 +62,10 @@ double Uniform01(Rng& rng);
 /// Uniform double in [lo, hi).
 double UniformReal(Rng& rng, double lo, double hi);
 /// Uniform double in [lo, hi) from one 32-bit draw (2^32 levels: plenty for noise, half the cost).
-double UniformNoise(Rng& rng, double lo, double hi);
+inline double UniformNoise(Rng& rng, double lo, double hi) {
+  double u = static_cast<double>(rng.Next32()) * (1.0 / 4294967296.0);
+  return lo + (hi - lo) * u;
+}
 /// True with probability p.
 bool Bernoulli(Rng& rng, double p);
 /// Standard normal (Marsaglia's polar method, deterministic log/sqrt).
