@@ -188,7 +188,14 @@ AdfProgram AdfMethod::RandomIndividual(base::Rng& rng) const {
   return p;
 }
 
-ProgramOutputs AdfMethod::Run(int index, const ProgramInputs& in) {
+CompiledIndividual AdfMethod::Compile(int index) {
+  const AdfProgram& p = Individual(index);
+  return CompileWithFunctions(p.program, p.adfs);
+}
+
+ProgramOutputs AdfMethod::Run(int index, const ProgramInputs& in) { return RunCompiled(index, in); }
+
+ProgramOutputs AdfMethod::RunReference(int index, const ProgramInputs& in) {
   const AdfProgram& p = Individual(index);
   return EvaluateProgram(p.program, in, &p.adfs);
 }

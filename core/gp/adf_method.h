@@ -94,6 +94,7 @@ class AdfMethod final : public PopulationMethod<AdfMethod, AdfProgram, AdfParams
 
   /// The result branches, calling the individual's own ADF bodies. Never allocates.
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
+  ProgramOutputs RunReference(int index, const ProgramInputs& in) override;
   /// size = nodes of m1 and m2 (a call counts one); SC adds each ADF they call once; EC is the
   /// work of one evaluation (MeasureWithCalls, gp/tree_calls.h).
   Complexity Measure(int index) const override;
@@ -112,6 +113,8 @@ class AdfMethod final : public PopulationMethod<AdfMethod, AdfProgram, AdfParams
 
   /// ADF0.. bodies, then m1 and m2, each by the `init` method.
   AdfProgram RandomIndividual(base::Rng& rng) const override;
+  /// The ADF bodies, then the result branches calling them.
+  CompiledIndividual Compile(int index) override;
   /// Branch-typed crossover, then (optionally) subtree mutation per child.
   void Vary(base::Rng& rng, AdfProgram* a, AdfProgram* b) const override;
   void Crossover(base::Rng& rng, AdfProgram* a, AdfProgram* b) const;

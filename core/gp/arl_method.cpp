@@ -50,7 +50,7 @@ ArlMethod::ArlMethod(const ArlParams& params) : PopulationMethod("arl", params) 
 
 void ArlMethod::Restart(int size) {
   set_ = {};
-  RefreshSymbols();
+  FunctionSetChanged();
   epochs_ = 0;
   peakEntropy_ = 0;
   bredChild_.assign(static_cast<std::size_t>(size), false);
@@ -61,14 +61,26 @@ TreeProgram ArlMethod::RandomIndividual(base::Rng& rng) const {
   return RandomProgram(rng, params_.tree.init, params_.tree.initDepth, params_.tree.Limits(), alphabet_);
 }
 
-void ArlMethod::RefreshSymbols() {
+void ArlMethod::FunctionSetChanged() {
+  compiledSetStale_ = true;
+  MarkAllChanged();
   symbols_ = SymbolsOf(set_);
   alphabet_ = {};
   for (std::size_t f = 0; f < set_.info.size(); ++f)
     alphabet_.calls.push_back({static_cast<int>(f), set_.info[f].arity});
 }
 
-ProgramOutputs ArlMethod::Run(int index, const ProgramInputs& in) {
+CompiledIndividual ArlMethod::Compile(int index) {
+  if (compiledSetStale_) {
+    compiledSet_ = CompileFunctions(set_.functions);
+    compiledSetStale_ = false;
+  }
+  return {{}, CompileTreeProgram(Individual(index), compiledSet_)};
+}
+
+ProgramOutputs ArlMethod::Run(int index, const ProgramInputs& in) { return RunCompiled(index, in, &compiledSet_); }
+
+ProgramOutputs ArlMethod::RunReference(int index, const ProgramInputs& in) {
   return EvaluateProgram(Individual(index), in, &set_.functions);
 }
 
@@ -111,6 +123,7 @@ void ArlMethod::EndGeneration(base::Rng& rng, const std::vector<double>& standar
     replaced->push_back(i);
   }
   if (EpochDue(entropy)) StartEpoch(rng, standardizedFitness, failed, replaced);
+  for (int i : *replaced) MarkChanged(i);
   std::fill(bredChild_.begin(), bredChild_.end(), false);
   for (ArlFunction& f : set_.info) f.used = false;
 }
@@ -152,7 +165,7 @@ void ArlMethod::RemoveFunction(int function, std::vector<int>* failed) {
   for (Tree& b : set_.functions) RenumberCalls(&b, newIndex);
   for (TreeProgram& p : population_)
     for (Tree& tree : p.results) RenumberCalls(&tree, newIndex);
-  RefreshSymbols();
+  FunctionSetChanged();
 }
 
 bool ArlMethod::EpochDue(double entropy) {
@@ -196,7 +209,7 @@ void ArlMethod::DiscoverFunctions(base::Rng& rng, int source) {
     set_.functions.push_back(b.body);
     set_.info.push_back({set_.nextId++, static_cast<int>(b.args.size()), params_.utility, false});
   }
-  RefreshSymbols();
+  FunctionSetChanged();
   if (!params_.replaceBlock) return;
   // Blocks of one height never nest; replacing the later ones first keeps the earlier indices.
   std::sort(calls.begin(), calls.end(), [](const auto& x, const auto& y) {
@@ -277,7 +290,7 @@ bool ArlMethod::SetProgramText(int index, const std::string& text, base::Diagnos
   }
   for (Tree& tree : parsed.program.results) RenumberCalls(&tree, global);
   set_ = std::move(set);
-  RefreshSymbols();
+  FunctionSetChanged();
   population_[static_cast<std::size_t>(index)] = std::move(parsed.program);
   bredChild_[static_cast<std::size_t>(index)] = false;
   return true;
@@ -331,7 +344,7 @@ bool ArlMethod::ReadFunctions(base::ObjectReader* r) {
   for (std::size_t f = 0; f < functions->size(); ++f)
     if (!ReadSavedFunction((*functions)[f], base::JoinPath(r->PathOf("functions"), f), params_, &set_, r->Errors()))
       return false;
-  RefreshSymbols();
+  FunctionSetChanged();
   return true;
 }
 

@@ -88,6 +88,7 @@ class ArlMethod final : public PopulationMethod<ArlMethod, TreeProgram, ArlParam
   explicit ArlMethod(const ArlParams& params = {});
 
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
+  ProgramOutputs RunReference(int index, const ProgramInputs& in) override;
   /// Marks the winners' functions as used, breeds (PopulationMethod::Breed) and records each
   /// varied child's least fit parent (BreedingContext::winnerStandardized).
   void Breed(base::Rng& rng, int winnerA, int winnerB, int loserA, int loserB, const BreedingContext& context) override;
@@ -111,11 +112,15 @@ class ArlMethod final : public PopulationMethod<ArlMethod, TreeProgram, ArlParam
  private:
   /// A random individual over the current alphabet (Initialize, and the newcomers of epochs).
   TreeProgram RandomIndividual(base::Rng& rng) const override;
+  /// The individual against the compiled function set (compiled first if the set changed).
+  CompiledIndividual Compile(int index) override;
   /// Forgets the function set and the epochs.
   void Restart(int size) override;
   /// Tree crossover and subtree mutation over the extended alphabet.
   void Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const override;
-  void RefreshSymbols();
+  /// After every change of the function set: its names, the alphabet, and the compiled code
+  /// of the set and of every individual.
+  void FunctionSetChanged();
   void MarkUsed(const TreeProgram& program);
   void AgeFunctions(std::vector<int>* failed);
   void RemoveFunction(int function, std::vector<int>* failed);
@@ -138,6 +143,8 @@ class ArlMethod final : public PopulationMethod<ArlMethod, TreeProgram, ArlParam
   void ReadChildren(base::ObjectReader* reader, std::size_t count);
 
   ArlFunctionSet set_;
+  CompiledFunctions compiledSet_;  // set_.functions compiled, unless compiledSetStale_
+  bool compiledSetStale_ = true;
   TreeSymbols symbols_;     // F<id> names of the set's functions, for text
   TreeAlphabet alphabet_;   // the tree alphabet plus a call of every function
   int epochs_ = 0;

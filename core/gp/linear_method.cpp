@@ -36,7 +36,19 @@ LinearProgram LinearMethod::RandomIndividual(base::Rng& rng) const {
 
 void LinearMethod::Restart(int size) { states_.assign(static_cast<std::size_t>(size), LinearState{}); }
 
+CompiledIndividual LinearMethod::Compile(int index) {
+  return {{}, CompileLinearProgram(Individual(index), params_.memory)};
+}
+
 ProgramOutputs LinearMethod::Run(int index, const ProgramInputs& in) {
+  const CompiledIndividual& c = CompiledOf(index);
+  if (!params_.memory) return c.program.Run(in, c.functions, &vmStack_);
+  LinearState& state = states_[static_cast<std::size_t>(index)];
+  c.program.Run(in, state.reg, state.reg, c.functions, &vmStack_);
+  return {state.reg[0], state.reg[1]};
+}
+
+ProgramOutputs LinearMethod::RunReference(int index, const ProgramInputs& in) {
   const LinearProgram& program = Individual(index);
   if (params_.memory) return RunLinear(program, in, &states_[static_cast<std::size_t>(index)]);
   LinearState fresh;

@@ -41,6 +41,7 @@ class LinearMethod final : public PopulationMethod<LinearMethod, LinearProgram, 
   /// Memoryless: registers start at 0. With memory: they continue from the last Run of
   /// `index` (0 after Initialize, ResetState, breeding into the slot or SetProgramText).
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
+  ProgramOutputs RunReference(int index, const ProgramInputs& in) override;
   void ResetState(int index) override;
   Complexity Measure(int index) const override;
   std::string ProgramText(int index) const override;
@@ -50,6 +51,8 @@ class LinearMethod final : public PopulationMethod<LinearMethod, LinearProgram, 
 
  private:
   LinearProgram RandomIndividual(base::Rng& rng) const override;
+  /// With memory, the registers are the compiled program's parameters and results.
+  CompiledIndividual Compile(int index) override;
   void Restart(int size) override;
   void Vary(base::Rng& rng, LinearProgram* a, LinearProgram* b) const override;
   bool Parse(const std::string& text, LinearProgram* out, base::Diagnostics* errors) const override;

@@ -362,7 +362,14 @@ MaProgram MaMethod::RandomIndividual(base::Rng& rng) const {
 
 void MaMethod::Restart(int) { rates_ = BaseRates(params_); }
 
-ProgramOutputs MaMethod::Run(int index, const ProgramInputs& in) {
+CompiledIndividual MaMethod::Compile(int index) {
+  const MaProgram& p = Individual(index);
+  return CompileWithFunctions(p.trees, p.modules);
+}
+
+ProgramOutputs MaMethod::Run(int index, const ProgramInputs& in) { return RunCompiled(index, in); }
+
+ProgramOutputs MaMethod::RunReference(int index, const ProgramInputs& in) {
   const MaProgram& p = Individual(index);
   return EvaluateProgram(p.trees, in, &p.modules);
 }

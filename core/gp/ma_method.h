@@ -174,6 +174,7 @@ class MaMethod final : public PopulationMethod<MaMethod, MaProgram, MaParams> {
   explicit MaMethod(const MaParams& params = {});
 
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
+  ProgramOutputs RunReference(int index, const ProgramInputs& in) override;
   /// With adaptive_rates, sets the next generation's rates (NeedBasedRates).
   void EndGeneration(base::Rng& rng, const std::vector<double>& standardizedFitness, double entropy,
                      std::vector<int>* replaced) override;
@@ -187,6 +188,8 @@ class MaMethod final : public PopulationMethod<MaMethod, MaProgram, MaParams> {
  private:
   /// Random tree individuals (no modules yet).
   MaProgram RandomIndividual(base::Rng& rng) const override;
+  /// The individual's modules, then its result trees calling them.
+  CompiledIndividual Compile(int index) override;
   /// The rates return to the base rates.
   void Restart(int size) override;
   /// Crossover with crossover_probability, then per child: subtree mutation (if on),

@@ -66,8 +66,12 @@ class Method {
   virtual void Initialize(base::Rng& rng, int size) = 0;
   virtual int PopulationSize() const = 0;
 
-  /// Runs individual `index` on one step's inputs. Must not allocate (called every step).
+  /// Runs individual `index` on one step's inputs, with its compiled code (gp/compiled.h). Must
+  /// not allocate (called every step) once the individual has run since it last changed.
   virtual ProgramOutputs Run(int index, const ProgramInputs& in) = 0;
+  /// What Run computes, kept state included, with the reference interpreter (gp/tree.h,
+  /// gp/linear.h) instead of the compiled code: for tests and benchmarks. Never allocates.
+  virtual ProgramOutputs RunReference(int index, const ProgramInputs& in) = 0;
   /// Forgets any state kept between steps (linear GP's "memory" registers).
   virtual void ResetState(int index) { (void)index; }
 

@@ -4,8 +4,14 @@
 // typed parameters and the population of genomes and implements Name, Params, Initialize,
 // PopulationSize, Breed and SetProgramText, and Save and Load in the common population format
 // (gp/detail/population_io.h). The method states what differs: how a genome is made
-// (RandomIndividual), run, varied (Vary), measured, printed (ProgramText) and parsed (Parse),
-// and what it keeps and saves beside the population (Restart, WriteSavedKeys, ReadSavedKeys).
+// (RandomIndividual), compiled (Compile) and run, varied (Vary), measured, printed
+// (ProgramText) and parsed (Parse), and what it keeps and saves beside the population (Restart,
+// WriteSavedKeys, ReadSavedKeys).
+//
+// Compiled code is kept per individual and rebuilt, before the individual next runs, whenever
+// it may have changed: Initialize, Breed, SetProgramText and Load say so here; a method that
+// changes individuals or what they call in other ways (ARL's epochs) calls MarkChanged or
+// MarkAllChanged itself.
 //
 //   class TreeMethod final : public PopulationMethod<TreeMethod, TreeProgram, TreeParams> { ... };
 //   MethodFactory create = CreateMethodOf<TreeMethod>;  // ReadParams(json, path, &TreeParams, ...)
@@ -31,6 +37,7 @@
 #include "core/base/assert.h"
 #include "core/base/diagnostic.h"
 #include "core/base/json.h"
+#include "core/gp/compiled.h"
 #include "core/gp/detail/population_io.h"
 #include "core/gp/method.h"
 
@@ -70,6 +77,17 @@ class PopulationMethod : public Method {
 
   /// A new random individual (Initialize).
   virtual Genome RandomIndividual(base::Rng& rng) const = 0;
+  /// Individual `index`'s genome compiled (gp/compiled.h), against what it calls.
+  virtual CompiledIndividual Compile(int index) = 0;
+  /// Individual `index`'s compiled code, compiled now if it changed since it last ran. The VM
+  /// stack (vmStack_) then has room for it.
+  const CompiledIndividual& CompiledOf(int index);
+  /// Runs individual `index`'s compiled program of two results and no parameters.
+  ProgramOutputs RunCompiled(int index, const ProgramInputs& in, const CompiledFunctions* shared = nullptr);
+  /// Individual `index`, or every individual (sized to the population), changed: compiled again
+  /// before it next runs.
+  void MarkChanged(int index);
+  void MarkAllChanged();
   /// Forgets what the method keeps beside the population, before Initialize makes `size`
   /// individuals (linear GP's registers, MA's rates, ARL's function set).
   virtual void Restart(int size) { (void)size; }
@@ -89,9 +107,13 @@ class PopulationMethod : public Method {
   /// The parameters (never changed after construction) and the individuals.
   Parameters params_;
   std::vector<Genome> population_;
+  /// Scratch frames of the compiled programs.
+  VmStack vmStack_;
 
  private:
   std::string_view name_;
+  std::vector<CompiledIndividual> compiled_;
+  std::vector<bool> stale_;  // compiled_[i] is out of date
 };
 
 /// Method factory (gp/registry.h) for `MethodType`: its parameters read from `json` with
@@ -114,6 +136,7 @@ void PopulationMethod<Self, Genome, Parameters>::Initialize(base::Rng& rng, int 
   population_.clear();
   population_.reserve(static_cast<std::size_t>(size));
   for (int i = 0; i < size; ++i) population_.push_back(RandomIndividual(rng));
+  MarkAllChanged();
 }
 
 template <typename Self, typename Genome, typename Parameters>
@@ -124,6 +147,8 @@ void PopulationMethod<Self, Genome, Parameters>::Breed(base::Rng& rng, int winne
   Vary(rng, &a, &b);
   population_[static_cast<std::size_t>(loserA)] = std::move(a);
   population_[static_cast<std::size_t>(loserB)] = std::move(b);
+  MarkChanged(loserA);
+  MarkChanged(loserB);
   ResetState(loserA);
   ResetState(loserB);
 }
@@ -133,6 +158,7 @@ bool PopulationMethod<Self, Genome, Parameters>::SetProgramText(int index, const
                                                                 base::Diagnostics* errors) {
   KGP_ASSERT(index >= 0 && index < PopulationSize());
   if (!Parse(text, &population_[static_cast<std::size_t>(index)], errors)) return false;
+  MarkChanged(index);
   ResetState(index);
   return true;
 }
@@ -155,7 +181,39 @@ bool PopulationMethod<Self, Genome, Parameters>::Load(const base::Json& json, ba
   };
   if (!LoadPopulation(json, name_, parse, &fresh.population_, errors, fresh.ReadSavedKeys())) return false;
   static_cast<Self&>(*this) = std::move(loaded);
+  MarkAllChanged();
   return true;
+}
+
+template <typename Self, typename Genome, typename Parameters>
+const CompiledIndividual& PopulationMethod<Self, Genome, Parameters>::CompiledOf(int index) {
+  KGP_ASSERT(index >= 0 && static_cast<std::size_t>(index) < stale_.size());
+  const auto i = static_cast<std::size_t>(index);
+  if (stale_[i]) {
+    compiled_[i] = Compile(index);
+    vmStack_.Reserve(compiled_[i].program.StackSize());
+    stale_[i] = false;
+  }
+  return compiled_[i];
+}
+
+template <typename Self, typename Genome, typename Parameters>
+ProgramOutputs PopulationMethod<Self, Genome, Parameters>::RunCompiled(int index, const ProgramInputs& in,
+                                                                       const CompiledFunctions* shared) {
+  const CompiledIndividual& c = CompiledOf(index);
+  return c.program.Run(in, shared ? *shared : c.functions, &vmStack_);
+}
+
+template <typename Self, typename Genome, typename Parameters>
+void PopulationMethod<Self, Genome, Parameters>::MarkChanged(int index) {
+  KGP_ASSERT(index >= 0 && static_cast<std::size_t>(index) < stale_.size());
+  stale_[static_cast<std::size_t>(index)] = true;
+}
+
+template <typename Self, typename Genome, typename Parameters>
+void PopulationMethod<Self, Genome, Parameters>::MarkAllChanged() {
+  compiled_.resize(population_.size());
+  stale_.assign(population_.size(), true);
 }
 
 template <typename Self, typename Genome, typename Parameters>

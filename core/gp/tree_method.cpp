@@ -41,7 +41,13 @@ TreeProgram TreeMethod::RandomIndividual(base::Rng& rng) const {
   return RandomProgram(rng, params_.init, params_.initDepth, params_.Limits());
 }
 
-ProgramOutputs TreeMethod::Run(int index, const ProgramInputs& in) { return EvaluateProgram(Individual(index), in); }
+CompiledIndividual TreeMethod::Compile(int index) { return {{}, CompileTreeProgram(Individual(index))}; }
+
+ProgramOutputs TreeMethod::Run(int index, const ProgramInputs& in) { return RunCompiled(index, in); }
+
+ProgramOutputs TreeMethod::RunReference(int index, const ProgramInputs& in) {
+  return EvaluateProgram(Individual(index), in);
+}
 
 void TreeMethod::Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const { VaryTreePrograms(rng, a, b, params_); }
 

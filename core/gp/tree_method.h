@@ -64,11 +64,13 @@ class TreeMethod final : public PopulationMethod<TreeMethod, TreeProgram, TreePa
   explicit TreeMethod(const TreeParams& params = {});
 
   ProgramOutputs Run(int index, const ProgramInputs& in) override;
+  ProgramOutputs RunReference(int index, const ProgramInputs& in) override;
   Complexity Measure(int index) const override;
   std::string ProgramText(int index) const override;
 
  private:
   TreeProgram RandomIndividual(base::Rng& rng) const override;
+  CompiledIndividual Compile(int index) override;
   void Vary(base::Rng& rng, TreeProgram* a, TreeProgram* b) const override;
   bool Parse(const std::string& text, TreeProgram* out, base::Diagnostics* errors) const override;
 };
