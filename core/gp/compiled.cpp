@@ -325,19 +325,20 @@ std::int32_t CallBody(const VmInstruction& ins, const Chunk& caller, std::int32_
   return frame[body.results[0]];
 }
 
-// The dispatch loop.
+// The dispatch loop. The eight shared operators, nine instructions in ten, are computed without
+// a branch on the opcode (ApplyBinary): measured on evolved populations this beats a switch
+// case per operator, whose indirect jump the varied code keeps mispredicting (docs/gp-methods.md,
+// "Program engine").
 void Execute(const Chunk& chunk, std::int32_t* fp, const ProgramInputs& in, const CompiledFunctions& functions) {
   const VmInstruction* end = chunk.code.data() + chunk.code.size();
   for (const VmInstruction* ip = chunk.code.data(); ip != end; ++ip) {
+    if (ip->op <= VmOp::kAnd) {
+      fp[ip->dst] = ApplyBinary(static_cast<BinaryOp>(ip->op), fp[ip->a], fp[ip->b]);
+      continue;
+    }
     switch (ip->op) {  // ORDER VMOP
-      case VmOp::kAdd: fp[ip->dst] = WrapAdd(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kSub: fp[ip->dst] = WrapSub(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kMul: fp[ip->dst] = WrapMul(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kShl: fp[ip->dst] = ShiftLeft(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kShr: fp[ip->dst] = ShiftRight(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kXor: fp[ip->dst] = fp[ip->a] ^ fp[ip->b]; break;
-      case VmOp::kOr: fp[ip->dst] = fp[ip->a] | fp[ip->b]; break;
-      case VmOp::kAnd: fp[ip->dst] = fp[ip->a] & fp[ip->b]; break;
+      case VmOp::kAdd: case VmOp::kSub: case VmOp::kMul: case VmOp::kShl: case VmOp::kShr:
+      case VmOp::kXor: case VmOp::kOr: case VmOp::kAnd: break;  // above
       case VmOp::kDiv: fp[ip->dst] = ProtectedDiv(fp[ip->a], fp[ip->b]); break;
       case VmOp::kIfLte: fp[ip->dst] = IfLte(fp[ip->a], fp[ip->b], fp[ip[1].a], fp[ip[1].b]); ++ip; break;
       case VmOp::kOperands: break;  // consumed by kIfLte

@@ -1,7 +1,8 @@
-// kgp bench gp: tournaments per second of each method on obstacle avoidance, and program
-// node-evaluations per second of the evaluators.
+// kgp bench gp: tournaments per second of each method on obstacle avoidance, and the time of
+// one control step of the evolved programs with the reference interpreter and compiled.
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "core/base/rng.h"
@@ -33,26 +34,23 @@ bool LoadObstacleExperiment(const std::string& method, exp::ExperimentDef* def) 
   return true;
 }
 
-// Tournaments per second of whole generations (simulation, programs, fitness, breeding).
-double TournamentsPerSecond(const exp::ExperimentDef& def, int generations) {
+// A run of `def` after `generations` generations; *rate receives its tournaments per second
+// (simulation, programs, fitness, breeding).
+std::unique_ptr<exp::Run> EvolvedRun(const exp::ExperimentDef& def, int generations, double* rate) {
   base::Diagnostics ds;
   std::unique_ptr<exp::Run> run = exp::Run::Create(def, &ds);
-  if (!run) return 0;
+  *rate = 0;
+  if (!run) return nullptr;
   run->Start();
   double start = WallSeconds();
   for (int g = 0; g < generations; ++g) run->RunGeneration();
-  return generations * (def.evolution.population / 2) / (WallSeconds() - start);
+  *rate = generations * (def.evolution.population / 2) / (WallSeconds() - start);
+  return run;
 }
 
-// Program nodes (or instructions) evaluated per second over a random population.
-double NodeEvalsPerSecond(const std::string& method, int passes) {
-  base::Diagnostics ds;
-  std::unique_ptr<gp::Method> m = gp::CreateMethod(method, base::Json::object(), "", &ds);
-  if (!m) return 0;
+// Sensor-like inputs (IR 0..1023, light 50..500), a few dozen to cycle through.
+std::vector<gp::ProgramInputs> BenchInputs() {
   base::Rng rng(7);
-  m->Initialize(rng, 200);
-  double nodes = 0;
-  for (int i = 0; i < m->PopulationSize(); ++i) nodes += m->Measure(i).evaluational;
   std::vector<gp::ProgramInputs> inputs(64);
   for (gp::ProgramInputs& in : inputs) {
     for (int k = 0; k < 8; ++k) {
@@ -60,35 +58,70 @@ double NodeEvalsPerSecond(const std::string& method, int passes) {
       in.l[k] = static_cast<std::int32_t>(50 + base::UniformInt(rng, 451));
     }
   }
+  return inputs;
+}
+
+// Nanoseconds per control step of one individual, over the whole population `passes` times:
+// with the compiled code (Run) or the reference interpreter (RunReference).
+double NsPerStep(gp::Method& m, bool compiled, int passes) {
+  static const std::vector<gp::ProgramInputs> inputs = BenchInputs();
   std::int64_t checksum = 0;
+  for (int i = 0; i < m.PopulationSize(); ++i) checksum += m.Run(i, inputs[0]).m1;  // compiles what changed
   double start = WallSeconds();
-  for (int p = 0; p < passes; ++p)
-    for (int i = 0; i < m->PopulationSize(); ++i) checksum += m->Run(i, inputs[static_cast<std::size_t>((p + i) & 63)]).m1;
+  for (int p = 0; p < passes; ++p) {
+    for (int i = 0; i < m.PopulationSize(); ++i) {
+      const gp::ProgramInputs& in = inputs[static_cast<std::size_t>((p + i) & 63)];
+      gp::ProgramOutputs out = compiled ? m.Run(i, in) : m.RunReference(i, in);
+      checksum += out.m1 ^ out.m2;
+    }
+  }
   double seconds = WallSeconds() - start;
   if (checksum == 42) std::printf(" ");  // keeps the loop from being optimised away
-  return nodes * passes / seconds;
+  return seconds * 1e9 / (static_cast<double>(passes) * m.PopulationSize());
+}
+
+// Mean evaluational complexity (node evaluations per step of the reference interpreter).
+double MeanEc(const gp::Method& m) {
+  double ec = 0;
+  for (int i = 0; i < m.PopulationSize(); ++i) ec += m.Measure(i).evaluational;
+  return ec / m.PopulationSize();
 }
 
 }  // namespace
 
 int BenchGp(int repeats) {
-  std::printf("evolution on obstacle avoidance (population 100, %d runs each):\n", repeats);
+  constexpr int kGenerations = 20;
+  std::printf("evolution on obstacle avoidance (population 100, %d generations, %d runs each):\n", kGenerations,
+              repeats);
+  std::vector<std::unique_ptr<exp::Run>> evolved;
   for (const std::string& method : gp::MethodNames()) {
     exp::ExperimentDef def;
     if (!LoadObstacleExperiment(method, &def)) return kExitBadInput;
-    std::vector<double> rates;
-    for (int r = 0; r < repeats; ++r) rates.push_back(TournamentsPerSecond(def, 20));
+    std::vector<double> rates(static_cast<std::size_t>(repeats));
+    std::unique_ptr<exp::Run> last;  // its population is timed below
+    for (double& rate : rates) last = EvolvedRun(def, kGenerations, &rate);
     std::printf("  %-8s min %8.0f  median %8.0f tournaments/s\n", method.c_str(),
                 *std::min_element(rates.begin(), rates.end()), MedianOf(rates));
+    evolved.push_back(std::move(last));
   }
-  std::printf("program evaluation (random initial population of 200):\n");
-  for (const std::string& method : gp::MethodNames()) {
-    std::vector<double> rates;
-    for (int r = 0; r < repeats; ++r) rates.push_back(NodeEvalsPerSecond(method, 2000));
-    std::printf("  %-8s min %7.1f M  median %7.1f M node-evals/s\n", method.c_str(),
-                *std::min_element(rates.begin(), rates.end()) * 1e-6, MedianOf(rates) * 1e-6);
+  // The fastest of the repeats: on a shared machine the others measure the other work.
+  std::printf("program evaluation (those evolved populations; best of %d):\n", repeats);
+  std::printf("  %-8s %8s %22s %22s %8s\n", "method", "EC", "reference ns/step", "compiled ns/step", "speedup");
+  for (std::size_t k = 0; k < evolved.size(); ++k) {
+    if (!evolved[k]) return kExitBadInput;
+    gp::Method& m = evolved[k]->Method();
+    std::vector<double> reference, compiled;
+    for (int r = 0; r < repeats; ++r) {
+      reference.push_back(NsPerStep(m, false, 2000));
+      compiled.push_back(NsPerStep(m, true, 2000));
+    }
+    const double ec = MeanEc(m);
+    const double ref = *std::min_element(reference.begin(), reference.end());
+    const double fast = *std::min_element(compiled.begin(), compiled.end());
+    std::printf("  %-8s %8.1f %11.1f (%5.2f/node) %11.1f (%5.2f/node) %7.2fx\n", m.Name().c_str(), ec, ref, ref / ec,
+                fast, fast / ec, ref / fast);
   }
-  std::printf("  anchors: DEAP ~50 M node-evals/s; a plain C++ postfix interpreter ~800 M\n");
+  std::printf("  (EC: node evaluations per step of the reference interpreter, the population mean)\n");
   return kExitOk;
 }
 
