@@ -9,6 +9,8 @@
 #   classic_world  Khepera Simulator 2.0 .world files (kgp import-world)
 #   stats          stats.csv (kgp report, the viewer), then the report's statistics and page
 #   summary        a report's summary.json (the viewer)
+#   compiled       the program engine: random trees with functions and linear programs from the
+#                  bytes, compiled code against the reference interpreters
 # The targets over JSON formats share a structure-aware mutator (json_mutator.h); all share
 # fuzz_common.h.
 #
@@ -23,8 +25,8 @@
 #   mkdir -p build/fuzz/<name> && build/fuzz/tests/fuzz/<name>_fuzz build/fuzz/<name> \
 #         tests/fuzz/corpus/<name> -dict=tests/fuzz/<name>.dict -max_len=<bytes> -timeout=10 \
 #         -max_total_time=900
-# with -max_len 4096 for fitness and program, 65536 for the others (classic worlds hold an
-# 8000-word bitmap: about 25 kB). New inputs go to build/fuzz/<name>; add a crash reproducer
+# with -max_len 4096 for fitness, program and compiled, 65536 for the others (classic worlds hold
+# an 8000-word bitmap: about 25 kB). New inputs go to build/fuzz/<name>; add a crash reproducer
 # (once fixed) to the seed corpus.
 
 # kgp_fuzz_target(NAME): NAME_fuzz.cpp as NAME_fuzz_replay (the ctest test
@@ -60,6 +62,6 @@ if(KGP_BUILD_FUZZERS)
   target_compile_options(kgp_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
 endif()
 
-foreach(name fitness snapshot world experiment controller program study classic_world stats summary)
+foreach(name fitness snapshot world experiment controller program study classic_world stats summary compiled)
   kgp_fuzz_target(${name})
 endforeach()
