@@ -53,6 +53,11 @@ class Dag {
   Chunk Emit(const std::vector<int>& results, const CompiledFunctions& functions, std::size_t* stackSize) const;
 
  private:
+  std::vector<bool> Live(const std::vector<int>& results) const;
+  // Slots of the live inputs, parameters and constants (the chunk's leaf area); returns the
+  // first free slot.
+  std::size_t PlaceLeaves(const std::vector<bool>& live, Chunk* chunk, std::vector<std::uint16_t>* slot) const;
+  void EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, Chunk* chunk) const;
   bool IsConstant(int v) const { return values_[static_cast<std::size_t>(v)].kind == ValueKind::kConstant; }
   std::int32_t ConstantOf(int v) const { return values_[static_cast<std::size_t>(v)].number; }
   bool Is(int v, std::int32_t constant) const { return IsConstant(v) && ConstantOf(v) == constant; }
@@ -196,8 +201,8 @@ std::uint16_t Slot(std::size_t slot) {
   return static_cast<std::uint16_t>(slot);
 }
 
-Chunk Dag::Emit(const std::vector<int>& results, const CompiledFunctions& functions, std::size_t* stackSize) const {
-  // The values the results reach: later values read only earlier ones, so one backward pass.
+std::vector<bool> Dag::Live(const std::vector<int>& results) const {
+  // Later values read only earlier ones, so one backward pass finds everything reached.
   std::vector<bool> live(values_.size(), false);
   for (int r : results) live[static_cast<std::size_t>(r)] = true;
   for (std::size_t id = values_.size(); id-- > 0;) {
@@ -205,55 +210,68 @@ Chunk Dag::Emit(const std::vector<int>& results, const CompiledFunctions& functi
     const int* operands = OperandsOf(values_[id]);
     for (int k = 0; k < OperandCount(values_[id]); ++k) live[static_cast<std::size_t>(operands[k])] = true;
   }
-  Chunk chunk;
-  std::vector<std::uint16_t> slot(values_.size(), 0);
+  return live;
+}
+
+std::size_t Dag::PlaceLeaves(const std::vector<bool>& live, Chunk* chunk, std::vector<std::uint16_t>* slot) const {
   for (std::size_t id = 0; id < values_.size(); ++id)
-    if (live[id] && values_[id].kind == ValueKind::kParam) chunk.params.push_back(Slot(values_[id].number));
-  std::sort(chunk.params.begin(), chunk.params.end());
-  chunk.constantBase = Slot(kParamBase + chunk.params.size());
-  std::size_t next = chunk.constantBase;
+    if (live[id] && values_[id].kind == ValueKind::kParam) chunk->params.push_back(Slot(values_[id].number));
+  std::sort(chunk->params.begin(), chunk->params.end());
+  chunk->constantBase = Slot(kParamBase + chunk->params.size());
+  std::size_t next = chunk->constantBase;
   for (std::size_t id = 0; id < values_.size(); ++id) {
     const Value& v = values_[id];
-    if (!live[id] || v.kind == ValueKind::kOperation) continue;
+    if (!live[id]) continue;
     switch (v.kind) {
       case ValueKind::kInput:
-        chunk.readsInputs = true;
-        slot[id] = Slot(static_cast<std::size_t>(v.number));
+        chunk->readsInputs = true;
+        (*slot)[id] = Slot(static_cast<std::size_t>(v.number));
         break;
       case ValueKind::kParam: {
-        auto rank = std::lower_bound(chunk.params.begin(), chunk.params.end(), v.number) - chunk.params.begin();
-        slot[id] = Slot(kParamBase + static_cast<std::size_t>(rank));
+        auto rank = std::lower_bound(chunk->params.begin(), chunk->params.end(), v.number) - chunk->params.begin();
+        (*slot)[id] = Slot(kParamBase + static_cast<std::size_t>(rank));
         break;
       }
       case ValueKind::kConstant:
-        chunk.constants.push_back(v.number);
-        slot[id] = Slot(next++);
+        chunk->constants.push_back(v.number);
+        (*slot)[id] = Slot(next++);
         break;
       case ValueKind::kOperation: break;
     }
   }
-  std::size_t callStack = 0;
+  return next;
+}
+
+void Dag::EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, Chunk* chunk) const {
+  const Value& v = values_[id];
+  const int* operands = OperandsOf(v);
+  auto slotOf = [&](int k) { return slot[static_cast<std::size_t>(operands[k])]; };
+  VmInstruction ins{v.op, 0, slot[id], 0, 0};
+  if (v.op == VmOp::kCall) {
+    ins.argCount = static_cast<std::uint8_t>(OperandCount(v));
+    ins.a = Slot(static_cast<std::size_t>(v.number));
+    ins.b = Slot(chunk->argSlots.size());
+    for (int k = 0; k < OperandCount(v); ++k) chunk->argSlots.push_back(slotOf(k));
+    chunk->code.push_back(ins);
+    return;
+  }
+  ins.a = slotOf(0);
+  ins.b = slotOf(1);
+  chunk->code.push_back(ins);
+  if (v.op == VmOp::kIfLte) chunk->code.push_back({VmOp::kOperands, 0, 0, slotOf(2), slotOf(3)});
+}
+
+Chunk Dag::Emit(const std::vector<int>& results, const CompiledFunctions& functions, std::size_t* stackSize) const {
+  const std::vector<bool> live = Live(results);
+  Chunk chunk;
+  std::vector<std::uint16_t> slot(values_.size(), 0);
+  std::size_t next = PlaceLeaves(live, &chunk, &slot);
+  std::size_t callStack = 0;  // the deepest call's need
   for (std::size_t id = 0; id < values_.size(); ++id) {
-    const Value& v = values_[id];
-    if (!live[id] || v.kind != ValueKind::kOperation) continue;
+    if (!live[id] || values_[id].kind != ValueKind::kOperation) continue;
     slot[id] = Slot(next++);
-    const int* operands = OperandsOf(v);
-    VmInstruction ins{v.op, 0, slot[id], 0, 0};
-    if (v.op == VmOp::kCall) {
-      ins.argCount = static_cast<std::uint8_t>(OperandCount(v));
-      ins.a = Slot(static_cast<std::size_t>(v.number));
-      ins.b = Slot(chunk.argSlots.size());
-      for (int k = 0; k < OperandCount(v); ++k) chunk.argSlots.push_back(slot[static_cast<std::size_t>(operands[k])]);
-      callStack = std::max(callStack, functions.StackSize(v.number));
-      chunk.code.push_back(ins);
-      continue;
-    }
-    ins.a = slot[static_cast<std::size_t>(operands[0])];
-    ins.b = slot[static_cast<std::size_t>(operands[1])];
-    chunk.code.push_back(ins);
-    if (v.op == VmOp::kIfLte)
-      chunk.code.push_back({VmOp::kOperands, 0, 0, slot[static_cast<std::size_t>(operands[2])],
-                            slot[static_cast<std::size_t>(operands[3])]});
+    EmitOperation(id, slot, &chunk);
+    if (values_[id].op == VmOp::kCall) callStack = std::max(callStack, functions.StackSize(values_[id].number));
   }
   for (int r : results) chunk.results.push_back(slot[static_cast<std::size_t>(r)]);
   chunk.frameSize = Slot(next);
@@ -375,37 +393,27 @@ int CompiledFunctions::InstructionCount() const {
   return count;
 }
 
+void CompiledFunctions::CompileBody(const FunctionTable& table, std::size_t f, std::vector<char>* state) {
+  if ((*state)[f] == 2) return;
+  KGP_ASSERT((*state)[f] == 0);  // 1: f is being compiled, so it calls itself
+  (*state)[f] = 1;
+  for (const Node& n : table[f])
+    if (n.op == Op::kCall) CompileBody(table, static_cast<std::size_t>(n.value), state);
+  Dag dag;
+  const int result = TreeValue(&dag, table[f], *this);
+  chunks_[f] = dag.Emit({result}, *this, &stackSizes_[f]);
+  shapes_[f].shape = ShapeOf(chunks_[f], &shapes_[f].value);
+  (*state)[f] = 2;
+}
+
 CompiledFunctions CompileFunctions(const FunctionTable& table) {
   const std::size_t n = table.size();
   CompiledFunctions out;
   out.chunks_.resize(n);
   out.shapes_.resize(n);
   out.stackSizes_.assign(n, 0);
-  // Callees first: a body may call any function of the table, never recursively.
   std::vector<char> state(n, 0);  // 0 to do, 1 in progress, 2 done
-  std::vector<std::size_t> work;
-  for (std::size_t root = 0; root < n; ++root) {
-    work.push_back(root);
-    while (!work.empty()) {
-      const std::size_t f = work.back();
-      if (state[f] == 2) { work.pop_back(); continue; }
-      state[f] = 1;
-      bool ready = true;
-      for (const Node& node : table[f]) {
-        if (node.op != Op::kCall || state[static_cast<std::size_t>(node.value)] == 2) continue;
-        KGP_ASSERT(state[static_cast<std::size_t>(node.value)] == 0);  // no recursion
-        work.push_back(static_cast<std::size_t>(node.value));
-        ready = false;
-      }
-      if (!ready) continue;
-      Dag dag;
-      const int result = TreeValue(&dag, table[f], out);
-      out.chunks_[f] = dag.Emit({result}, out, &out.stackSizes_[f]);
-      out.shapes_[f].shape = ShapeOf(out.chunks_[f], &out.shapes_[f].value);
-      state[f] = 2;
-      work.pop_back();
-    }
-  }
+  for (std::size_t f = 0; f < n; ++f) out.CompileBody(table, f, &state);
   return out;
 }
 

@@ -125,12 +125,14 @@ class CompiledFunctions {
 
  private:
   friend CompiledFunctions CompileFunctions(const FunctionTable& table);
-  struct ShapeOf {
+  // Compiles body f after the bodies it calls; state[g] is 0 (to do), 1 (in progress), 2 (done).
+  void CompileBody(const FunctionTable& table, std::size_t f, std::vector<char>* state);
+  struct ShapeEntry {
     BodyShape shape = BodyShape::kGeneral;
     std::int32_t value = 0;
   };
   std::vector<Chunk> chunks_;
-  std::vector<ShapeOf> shapes_;
+  std::vector<ShapeEntry> shapes_;
   std::vector<std::size_t> stackSizes_;
 };
 
