@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -226,6 +227,24 @@ TEST_CASE("sensing reads exactly what casting every ray at every solid reads", "
   CHECK(seen > 40000);
   CHECK(lit > 20000);
   CHECK(blocked > 10000);
+}
+
+TEST_CASE("the IR curve, indexed, gives what searching it gives", "[sim][sensors]") {
+  std::vector<double> gaps = {-1, 0, 14.999, 43.5, 49.999, 50, 51, 1e9};
+  for (int mm = 13; mm <= 52; ++mm) {
+    double below = mm, above = mm;
+    for (int step = 0; step < 4; ++step) {  // each sample and its neighbours, a few ulps apart
+      gaps.push_back(below = std::nextafter(below, 0.0));
+      gaps.push_back(above = std::nextafter(above, 100.0));
+    }
+    gaps.push_back(mm);
+  }
+  base::Rng rng = base::MakeRng(14, "tests.sensing.curve");
+  for (int i = 0; i < 10000; ++i) gaps.push_back(Uniform(rng, 10, 55));
+  for (double gap : gaps) {
+    INFO("gap " << gap);
+    REQUIRE(IrResponse(gap) == ReferenceIrResponse(gap));
+  }
 }
 
 TEST_CASE("gathering lists every solid within reach, boxes and robots exactly", "[sim][sensors]") {
