@@ -8,6 +8,16 @@ namespace kgp::sim {
 namespace {
 
 constexpr double kIrNoiseFloor = 7;  // readings under this are replaced by U{0..6}
+// Slack in the conservative bound tests that skip rays, solids and lamps: far more than the
+// rounding in them (well under 1e-9 mm at the largest coordinates), far less than anything seen.
+constexpr double kCullSlackMm = 1;
+
+// Distance from the robot's centre to its farthest sensor, mm.
+double SensorMountRadius() {
+  double r = 0;
+  for (int i = 0; i < kSensorCount; ++i) r = Max(r, Length(SensorMountAt(i).pos));
+  return r;
+}
 
 // Distance along `dir` from `p` (inside the arena) to the nearest wall.
 double RayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
@@ -25,10 +35,6 @@ double RaySolid(Vec2 p, Vec2 dir, const Solid& s, double maxT) {
 
 double DistanceToSolid(Vec2 p, const Solid& s) {
   return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
-}
-
-bool IsStaticObstacle(const ObjectSlot& o) {
-  return o.alive && IsObstacle(o.def.type) && o.def.type != ObjectType::kBox;
 }
 
 // Whether any ray of a sensor at `p` facing `axis` could reach the solid: it must lie within
@@ -83,16 +89,15 @@ bool Occluded(Vec2 p, Vec2 lamp, int emitter, const std::vector<Solid>& solids) 
 // The light emitters that may reach some sensor of a robot centred at `center`, in object
 // order: a sensor lies within mountRadius of the centre, so an emitter farther than its range
 // plus that (and 1 mm for rounding) is dark to all of them, and LightValue's result is the same
-// as over every object.
+// as over every object. The grid lists the candidates near `center`, in object order.
 void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
   out->clear();
-  for (std::size_t k = 0; k < w.objects.size(); ++k) {
-    const ObjectSlot& o = w.objects[k];
-    if (!o.alive || !EmitsLight(o.def.type)) continue;
+  for (int k : w.grid.EmittersNear(center)) {
+    const ObjectSlot& o = w.objects[static_cast<std::size_t>(k)];
     double reach = o.def.range + w.sensors.mountRadius + 1;
     bool near = o.def.type == ObjectType::kLamp ? LengthSquared(o.def.pos - center) < reach * reach
                                                 : DistanceToSolid(center, o.solid) < reach;
-    if (near) out->push_back(static_cast<int>(k));
+    if (near) out->push_back(k);
   }
 }
 
@@ -126,60 +131,94 @@ std::int32_t ClampReading(double v, double hi) {
 
 // [SECTION] StaticGrid ----------------------------------------------------------------------------
 
-int StaticGrid::CellX(double x) const {
-  int c = static_cast<int>(std::floor((x - origin_.x) / kCellMm));
-  return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
-}
-
-int StaticGrid::CellY(double y) const {
-  int c = static_cast<int>(std::floor((y - origin_.y) / kCellMm));
-  return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
-}
-
-void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
-  const double margin = 2 * kCellMm;  // objects may stick out of the arena a little
-  origin_ = {-margin, -margin};
-  nx_ = static_cast<int>(std::ceil((arena.x + 2 * margin) / kCellMm));
-  ny_ = static_cast<int>(std::ceil((arena.y + 2 * margin) / kCellMm));
-  auto forEachCover = [&](auto&& visit) {  // every (cell, obstacle) whose bounds meet, obstacles in order
-    for (std::size_t k = 0; k < objects.size(); ++k) {
-      if (!IsStaticObstacle(objects[k])) continue;
-      const Solid& s = objects[k].solid;
-      Vec2 lo{s.center.x - s.boundRadius, s.center.y - s.boundRadius};
-      Vec2 hi{s.center.x + s.boundRadius, s.center.y + s.boundRadius};
-      for (int y = CellY(lo.y); y <= CellY(hi.y); ++y)
-        for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) visit(static_cast<std::size_t>(y) * nx_ + x, static_cast<int>(k));
-    }
+void CellLists::Build(Vec2 origin, Vec2 extent, double cellMm, const std::vector<Box>& boxes) {
+  cellMm_ = cellMm;
+  origin_ = origin;
+  nx_ = static_cast<int>(std::ceil(extent.x / cellMm));
+  ny_ = static_cast<int>(std::ceil(extent.y / cellMm));
+  auto forEachCover = [&](auto&& visit) {  // every (cell, slot) whose box meets the cell, boxes in order
+    for (const Box& b : boxes)
+      for (int y = CellY(b.lo.y); y <= CellY(b.hi.y); ++y)
+        for (int x = CellX(b.lo.x); x <= CellX(b.hi.x); ++x) visit(static_cast<std::size_t>(y) * nx_ + x, b.slot);
   };
-  // Two passes over the obstacles: count per cell, then fill (a compact CSR layout; no list per
-  // cell, which made large arenas slow to build).
+  // Two passes: count per cell, then fill.
   cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   forEachCover([&](std::size_t c, int) { ++cellStart_[c + 1]; });
   for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
   items_.assign(static_cast<std::size_t>(cellStart_.back()), 0);
   std::vector<int> next(cellStart_.begin(), cellStart_.end() - 1);
-  forEachCover([&](std::size_t c, int k) { items_[static_cast<std::size_t>(next[c]++)] = k; });
+  forEachCover([&](std::size_t c, int slot) { items_[static_cast<std::size_t>(next[c]++)] = slot; });
+}
+
+int CellLists::CellX(double x) const {
+  int c = static_cast<int>(std::floor((x - origin_.x) / cellMm_));
+  return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
+}
+
+int CellLists::CellY(double y) const {
+  int c = static_cast<int>(std::floor((y - origin_.y) / cellMm_));
+  return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
+}
+
+CellLists::Range CellLists::Row(int y, int x0, int x1) const {
+  // The cells of a row are consecutive, and so are their lists.
+  std::size_t first = static_cast<std::size_t>(y) * nx_ + x0;
+  std::size_t last = static_cast<std::size_t>(y) * nx_ + x1 + 1;
+  return {items_.data() + cellStart_[first], items_.data() + cellStart_[last]};
+}
+
+void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
+  const double margin = 2 * kCellMm;  // objects may stick out of the arena a little
+  const Vec2 origin{-margin, -margin}, extent{arena.x + 2 * margin, arena.y + 2 * margin};
+  std::vector<CellLists::Box> obstacles, emitters;
+  boxes_.clear();
+  double widestReach = 0;
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    const ObjectSlot& o = objects[k];
+    if (!o.alive) continue;
+    const int slot = static_cast<int>(k);
+    const Solid& s = o.solid;
+    if (o.def.type == ObjectType::kBox) boxes_.push_back(slot);
+    else if (IsObstacle(o.def.type))
+      obstacles.push_back({slot, {s.center.x - s.boundRadius, s.center.y - s.boundRadius},
+                           {s.center.x + s.boundRadius, s.center.y + s.boundRadius}});
+    if (EmitsLight(o.def.type)) {
+      // GatherEmitters' test, with 1 mm more for rounding: within `reach` of the lamp, or of
+      // the light box's bounds.
+      double reach = o.def.range + SensorMountRadius() + 1 + kCullSlackMm;
+      Vec2 lo = o.def.pos, hi = o.def.pos;
+      if (o.def.type != ObjectType::kLamp) RectBounds(s.rect, &lo, &hi);
+      emitters.push_back({slot, {lo.x - reach, lo.y - reach}, {hi.x + reach, hi.y + reach}});
+      widestReach = Max(widestReach, reach);
+    }
+  }
+  obstacles_.Build(origin, extent, kCellMm, obstacles);
+  // Cells a quarter of the widest reach across: an emitter is listed in at most ~10 x 10.
+  emitters_.Build(origin, extent, Max(kCellMm, widestReach / 4), emitters);
   stamp_.assign(objects.size(), 0);
   queryId_ = 0;
 }
 
 void StaticGrid::Query(Vec2 lo, Vec2 hi, std::vector<int>* out) const {
-  if (items_.empty()) return;
+  if (obstacles_.Empty()) return;
   if (++queryId_ == 0) {  // wrapped: reset the stamps
     std::fill(stamp_.begin(), stamp_.end(), 0);
     queryId_ = 1;
   }
-  for (int y = CellY(lo.y); y <= CellY(hi.y); ++y) {
-    for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) {
-      std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-      for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
-        int k = items_[i];
-        if (stamp_[k] == queryId_) continue;
-        stamp_[k] = queryId_;
-        out->push_back(k);
-      }
+  const int x0 = obstacles_.CellX(lo.x), x1 = obstacles_.CellX(hi.x);
+  for (int y = obstacles_.CellY(lo.y); y <= obstacles_.CellY(hi.y); ++y) {
+    for (int k : obstacles_.Row(y, x0, x1)) {
+      if (stamp_[k] == queryId_) continue;
+      stamp_[k] = queryId_;
+      out->push_back(k);
     }
   }
+}
+
+CellLists::Range StaticGrid::EmittersNear(Vec2 p) const {
+  if (emitters_.Empty()) return {nullptr, nullptr};
+  const int x = emitters_.CellX(p.x);
+  return emitters_.Row(emitters_.CellY(p.y), x, x);
 }
 
 // [SECTION] Shapes and queries --------------------------------------------------------------------
@@ -212,10 +251,10 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
   SensorGeometry g;
   const double radius = k.diameter * 0.5;
   const int n = k.irRays < 1 ? 1 : k.irRays;
+  g.mountRadius = SensorMountRadius();
   for (int i = 0; i < kSensorCount; ++i) {
     const SensorMount& m = SensorMountAt(i);
     g.pos[i] = m.pos;
-    g.mountRadius = Max(g.mountRadius, Length(m.pos));
     Rot facing = MakeRot(m.facingDeg * base::kDegToRad);
     g.axis[i] = Rotate(facing, {1, 0});
     g.inset[i] = radius - Dot(m.pos, g.axis[i]);
@@ -241,9 +280,10 @@ void GatherSolids(const World::Impl& w, const WorldDef& def, Vec2 center, double
   w.scratchSlots.clear();
   w.grid.Query({center.x - radius, center.y - radius}, {center.x + radius, center.y + radius}, &w.scratchSlots);
   for (int k : w.scratchSlots) out->push_back(w.objects[k].solid);
-  for (const ObjectSlot& o : w.objects)
-    if (o.alive && o.def.type == ObjectType::kBox && DistanceToSolid(center, o.solid) < radius)
-      out->push_back(o.solid);
+  for (int k : w.grid.Boxes()) {
+    const Solid& s = w.objects[static_cast<std::size_t>(k)].solid;
+    if (DistanceToSolid(center, s) < radius) out->push_back(s);
+  }
   if (!withRobots) return;
   for (std::size_t r = 0; r < w.robots.size(); ++r) {
     const RobotSlot& other = w.robots[r];

@@ -46,22 +46,57 @@ struct RobotSlot {
   double clearance = 0;            ///< body to nearest wall/object (not robots), mm, after the step
 };
 
-/// A uniform grid over the arena listing the static obstacles whose bounds touch each cell.
+/// Object slots listed per cell of a uniform grid, each cell's list in slot order (a compact
+/// CSR layout: no list per cell, which made large arenas slow to build). Points and boxes
+/// outside the grid fall into its edge cells.
+class CellLists {
+ public:
+  struct Box {
+    int slot;
+    Vec2 lo, hi;
+  };
+  struct Range {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+  /// Lays cells of `cellMm` from `origin` over `extent` (mm) and lists each box's slot in
+  /// every cell the box meets.
+  void Build(Vec2 origin, Vec2 extent, double cellMm, const std::vector<Box>& boxes);
+  int CellX(double x) const;
+  int CellY(double y) const;
+  /// The slots listed in cells x0..x1 of row y, cell by cell (a slot may appear in several).
+  Range Row(int y, int x0, int x1) const;
+  bool Empty() const { return items_.empty(); }
+
+ private:
+  double cellMm_ = 1;
+  int nx_ = 0, ny_ = 0;
+  Vec2 origin_;
+  std::vector<int> cellStart_;  // cell c lists items_[cellStart_[c] .. cellStart_[c + 1])
+  std::vector<int> items_;
+};
+
+/// Where the objects that do not move are, for the scene queries: static obstacles per cell of
+/// their bounds, light emitters per cell of the area they may light a sensor from, and the
+/// boxes (which move, and are few). Rebuilt after every edit.
 class StaticGrid {
  public:
   void Build(Vec2 arenaSize, const std::vector<ObjectSlot>& objects);
   /// Appends the slots of static obstacles whose bounds meet [lo, hi] (each once).
   void Query(Vec2 lo, Vec2 hi, std::vector<int>* out) const;
+  /// The emitters whose light may reach a sensor of a robot centred at `p`, in slot order:
+  /// every one whose range plus the sensors' mount radius and 1 mm covers `p`, and others.
+  CellLists::Range EmittersNear(Vec2 p) const;
+  /// The slots of the live boxes, in slot order.
+  const std::vector<int>& Boxes() const { return boxes_; }
 
  private:
   static constexpr double kCellMm = 50;
-  int CellX(double x) const;
-  int CellY(double y) const;
 
-  int nx_ = 0, ny_ = 0;
-  Vec2 origin_;
-  std::vector<int> cellStart_;  // cell c lists items_[cellStart_[c] .. cellStart_[c + 1])
-  std::vector<int> items_;
+  CellLists obstacles_, emitters_;
+  std::vector<int> boxes_;
   mutable std::vector<std::uint32_t> stamp_;  // per object slot: last query that listed it
   mutable std::uint32_t queryId_ = 0;
 };
