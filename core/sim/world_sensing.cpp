@@ -37,6 +37,32 @@ double DistanceToSolid(Vec2 p, const Solid& s) {
   return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
 }
 
+// A robot's sensors in the world frame, one array per coordinate so that loops over the
+// sensors vectorise.
+struct PlacedSensors {
+  double x[kSensorCount], y[kSensorCount];    // positions, mm
+  double ax[kSensorCount], ay[kSensorCount];  // unit axes
+  Vec2 Pos(int i) const { return {x[i], y[i]}; }
+  Vec2 Axis(int i) const { return {ax[i], ay[i]}; }
+};
+
+PlacedSensors PlaceSensors(const SensorGeometry& g, const Pose& pose, Rot rot) {
+  PlacedSensors s;
+  for (int i = 0; i < kSensorCount; ++i) {
+    Vec2 p = pose.pos + Rotate(rot, g.pos[i]);
+    Vec2 axis = Rotate(rot, g.axis[i]);
+    s.x[i] = p.x;
+    s.y[i] = p.y;
+    s.ax[i] = axis.x;
+    s.ay[i] = axis.y;
+  }
+  return s;
+}
+
+// [SECTION] Bound tests ---------------------------------------------------------------------------
+// Conservative: each says "maybe" whenever the exact test could say yes, so skipping what
+// they reject changes no result (a ray that meets nothing within its length reads nothing).
+
 // Whether any ray of a sensor at `p` facing `axis` could reach the solid: it must lie within
 // reach and not wholly behind the sensor (every ray points forward of the sensor's plane).
 bool MaybeInView(Vec2 p, Vec2 axis, double reach, const Solid& s) {
@@ -45,13 +71,39 @@ bool MaybeInView(Vec2 p, Vec2 axis, double reach, const Solid& s) {
   return LengthSquared(d) < r * r && Dot(d, axis) > -s.boundRadius;
 }
 
-double IrValue(const World::Impl& w, const WorldDef& def, Vec2 p, Rot rot, int i,
+// Whether a wall (or the outside, for a point beyond one) lies within `reach` of `p`.
+bool MayReachWall(Vec2 p, double reach, Vec2 arena) {
+  double r = reach + kCullSlackMm;
+  return p.x < r || p.y < r || p.x > arena.x - r || p.y > arena.y - r;
+}
+
+// Whether the segment from `p` along the unit `dir` for `length` may end at or beyond a wall.
+bool SegmentMayReachWall(Vec2 p, Vec2 dir, double length, Vec2 arena) {
+  Vec2 e = p + length * dir;
+  return Min(p.x, e.x) < kCullSlackMm || Min(p.y, e.y) < kCullSlackMm ||
+         Max(p.x, e.x) > arena.x - kCullSlackMm || Max(p.y, e.y) > arena.y - kCullSlackMm;
+}
+
+// Whether the segment from `p` along the unit `dir` for `length` may meet the solid: it must
+// pass through the solid's bounding circle.
+bool SegmentMayMeet(Vec2 p, Vec2 dir, double length, const Solid& s) {
+  Vec2 d = s.center - p;
+  double r = s.boundRadius + kCullSlackMm;
+  double along = Dot(d, dir);     // where the centre's foot lies along the ray
+  double across = Cross(dir, d);  // how far the centre lies off the ray's line
+  return along > -r && along < length + r && across * across < r * r;
+}
+
+// [SECTION] Sensor models -------------------------------------------------------------------------
+
+// Each ray's value comes from the nearest of the walls and the solids it meets within its
+// length; the bound tests skip the walls and solids it cannot meet, and a sensor with nothing
+// in reach casts no ray at all.
+double IrValue(const SensorGeometry& g, Vec2 arena, Vec2 p, Vec2 axis, Rot rot, int i,
                const std::vector<Solid>& solids) {
-  const SensorGeometry& g = w.sensors;
   constexpr int kMaxCandidates = 32;
   const Solid* candidates[kMaxCandidates];
   int n = 0;
-  Vec2 axis = Rotate(rot, g.axis[i]);
   for (const Solid& s : solids) {
     if (!MaybeInView(p, axis, g.maxRayLength, s)) continue;
     if (n == kMaxCandidates) {  // a crowded spot: test every solid
@@ -60,15 +112,21 @@ double IrValue(const World::Impl& w, const WorldDef& def, Vec2 p, Rot rot, int i
     }
     candidates[n++] = &s;
   }
+  if (n == 0 && !MayReachWall(p, g.maxRayLength, arena)) return 0;
   double value = 0;
   for (const SensorRay& ray : g.rays[i]) {
     Vec2 dir = Rotate(rot, ray.dir);
-    double maxT = (g.inset[i] + kIrReachMm) / ray.cosOffset;
-    double t = Min(RayWalls(p, dir, def.size), maxT + 1);
+    const double maxT = ray.length;
+    // Beyond maxT nothing is seen, so a wall known to lie farther counts as maxT + 1.
+    double t = maxT + 1;
+    if (SegmentMayReachWall(p, dir, maxT, arena)) t = Min(RayWalls(p, dir, arena), t);
+    auto cast = [&](const Solid& s) {
+      if (SegmentMayMeet(p, dir, maxT, s)) t = Min(t, RaySolid(p, dir, s, maxT));
+    };
     if (n >= 0) {
-      for (int k = 0; k < n; ++k) t = Min(t, RaySolid(p, dir, *candidates[k], maxT));
+      for (int k = 0; k < n; ++k) cast(*candidates[k]);
     } else {
-      for (const Solid& s : solids) t = Min(t, RaySolid(p, dir, s, maxT));
+      for (const Solid& s : solids) cast(s);
     }
     if (t > maxT) continue;
     value += ray.weight * IrResponse(t * ray.cosOffset - g.inset[i]);
@@ -82,13 +140,14 @@ bool Occluded(Vec2 p, Vec2 lamp, int emitter, const std::vector<Solid>& solids) 
   if (dist <= 0) return false;
   Vec2 dir = (1.0 / dist) * d;
   for (const Solid& s : solids)
-    if (s.object != emitter && RaySolid(p, dir, s, dist) < dist - 1e-6) return true;
+    if (s.object != emitter && SegmentMayMeet(p, dir, dist, s) && RaySolid(p, dir, s, dist) < dist - 1e-6)
+      return true;
   return false;
 }
 
 // The light emitters that may reach some sensor of a robot centred at `center`, in object
 // order: a sensor lies within mountRadius of the centre, so an emitter farther than its range
-// plus that (and 1 mm for rounding) is dark to all of them, and LightValue's result is the same
+// plus that (and 1 mm for rounding) is dark to all of them, and LightValues' result is the same
 // as over every object. The grid lists the candidates near `center`, in object order.
 void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
   out->clear();
@@ -101,22 +160,48 @@ void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
   }
 }
 
-double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis, const std::vector<int>& emitters,
-                  const std::vector<Solid>& solids) {
-  double value = kLightDark;
+// LightDrop of one emitter at every sensor, 0 where it does not light the sensor. Straight-line
+// code over the sensors (the compiler evaluates two or more at once), each lane doing exactly
+// the operations LightDrop does for that sensor alone.
+void LightDrops(const PlacedSensors& s, const double sourceX[kSensorCount], const double sourceY[kSensorCount],
+                double intensity, double range, double drop[kSensorCount]) {
+  for (int i = 0; i < kSensorCount; ++i) {
+    double dx = sourceX[i] - s.x[i], dy = sourceY[i] - s.y[i];
+    double dist = std::sqrt(dx * dx + dy * dy);
+    // Every lane divides (by 1 for a source at the sensor, whose result is not used) and
+    // compares without branching.
+    bool apart = dist > 1e-9;
+    double cosAngle = (s.ax[i] * dx + s.ay[i] * dy) / (apart ? dist : 1.0);
+    cosAngle = apart ? cosAngle : 1.0;
+    double d = LightDropInCone(dist, cosAngle, intensity, range);
+    bool lit = (dist < range) & (cosAngle >= 0.5) & (d > 0);
+    drop[i] = lit ? d : 0;
+  }
+}
+
+// The light readings: from 500, each emitter in object order takes its drop off each sensor it
+// lights (unless an obstacle is in the way, with light occlusion), down to at most 50.
+void LightValues(const World::Impl& w, bool occlusion, const PlacedSensors& s, const std::vector<int>& emitters,
+                 const std::vector<Solid>& solids, double light[kSensorCount]) {
+  for (int i = 0; i < kSensorCount; ++i) light[i] = kLightDark;
   for (int k : emitters) {
     const ObjectSlot& o = w.objects[static_cast<std::size_t>(k)];
-    Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(p, o.solid.rect);
-    Vec2 d = source - p;
-    double dist = Length(d);
-    if (dist >= o.def.range) continue;
-    double cosAngle = dist > 1e-9 ? Dot(axis, d) / dist : 1.0;
-    double drop = LightDrop(dist, cosAngle, o.def.intensity, o.def.range);
-    if (drop <= 0) continue;
-    if (def.lightOcclusion && Occluded(p, source, k, solids)) continue;
-    value -= drop;
+    double sourceX[kSensorCount], sourceY[kSensorCount];  // where the light comes from
+    for (int i = 0; i < kSensorCount; ++i) {
+      Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(s.Pos(i), o.solid.rect);
+      sourceX[i] = source.x;
+      sourceY[i] = source.y;
+    }
+    double drop[kSensorCount];
+    LightDrops(s, sourceX, sourceY, o.def.intensity, o.def.range, drop);
+    if (!occlusion) {
+      for (int i = 0; i < kSensorCount; ++i) light[i] -= drop[i];  // x - 0 is x, bit for bit
+      continue;
+    }
+    for (int i = 0; i < kSensorCount; ++i)
+      if (drop[i] > 0 && !Occluded(s.Pos(i), {sourceX[i], sourceY[i]}, k, solids)) light[i] -= drop[i];
   }
-  return value < kLightBrightest ? kLightBrightest : value;
+  for (int i = 0; i < kSensorCount; ++i) light[i] = light[i] < kLightBrightest ? kLightBrightest : light[i];
 }
 
 std::int32_t RoundToInt(double v) { return static_cast<std::int32_t>(std::floor(v + 0.5)); }
@@ -264,9 +349,9 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
       double offsetDeg = n == 1 ? 0 : -k.irConeDeg + 2 * k.irConeDeg * r / (n - 1);
       double weight = 1 + ((n - 1) / 2.0 - std::fabs(r - (n - 1) / 2.0));
       Rot off = MakeRot(offsetDeg * base::kDegToRad);
-      g.rays[i].push_back({Rotate(facing, Rotate(off, {1, 0})), off.c, weight});
-      total += weight;
       double length = (g.inset[i] + kIrReachMm) / off.c;
+      g.rays[i].push_back({Rotate(facing, Rotate(off, {1, 0})), off.c, weight, length});
+      total += weight;
       if (length > g.maxRayLength) g.maxRayLength = length;
     }
     for (SensorRay& ray : g.rays[i]) ray.weight /= total;
@@ -310,16 +395,11 @@ void Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& sol
 void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int self,
               const std::vector<Solid>& solids, double ir[kSensorCount], double light[kSensorCount]) {
   Rot rot = MakeRot(pose.heading);
-  // IR is zero everywhere unless something is within reach of some ray.
-  double walls = Min(Min(pose.pos.x, def.size.x - pose.pos.x),
-                           Min(pose.pos.y, def.size.y - pose.pos.y));
-  bool anythingNear = !solids.empty() || walls - w.radius < w.sensors.maxRayLength;
+  const PlacedSensors sensors = PlaceSensors(w.sensors, pose, rot);
+  for (int i = 0; i < kSensorCount; ++i)
+    ir[i] = IrValue(w.sensors, def.size, sensors.Pos(i), sensors.Axis(i), rot, i, solids);
   GatherEmitters(w, pose.pos, &w.scratchEmitters);
-  for (int i = 0; i < kSensorCount; ++i) {
-    Vec2 p = pose.pos + Rotate(rot, w.sensors.pos[i]);
-    ir[i] = anythingNear ? IrValue(w, def, p, rot, i, solids) : 0;
-    light[i] = LightValue(w, def, p, Rotate(rot, w.sensors.axis[i]), w.scratchEmitters, solids);
-  }
+  LightValues(w, def.lightOcclusion, sensors, w.scratchEmitters, solids, light);
   (void)self;
 }
 

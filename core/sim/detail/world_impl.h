@@ -106,6 +106,7 @@ struct SensorRay {
   Vec2 dir;          ///< unit direction, robot frame
   double cosOffset;  ///< cos of the angle from the sensor's axis
   double weight;     ///< share of this ray in the reading (the rays of a sensor sum to 1)
+  double length;     ///< mm from the sensor to where the ray's gap reaches kIrReachMm
 };
 
 struct SensorGeometry {
