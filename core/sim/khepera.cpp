@@ -53,7 +53,11 @@ double IrResponse(double gap) {
 
 double LightDrop(double d, double cosAngle, double intensity, double range) {
   if (d >= range || cosAngle < 0.5) return 0;  // beyond the range or outside ±60°
-  return LightDropInCone(d, cosAngle, intensity, range);
+  // cos(1.5θ) = 4c³ − 3c with c = cos(θ/2) = sqrt((1 + cos θ) / 2): no trigonometry needed.
+  double half = std::sqrt((1.0 + cosAngle) * 0.5);
+  double cos15 = 4.0 * half * half * half - 3.0 * half;
+  if (cos15 < 0) cos15 = 0;
+  return 450.0 * intensity * cos15 * (range - d) / range;
 }
 
 }  // namespace kgp::sim

@@ -2,7 +2,6 @@
 #ifndef KGP_SIM_KHEPERA_H
 #define KGP_SIM_KHEPERA_H
 
-#include <cmath>
 #include <cstdint>
 
 #include "core/sim/geometry.h"
@@ -32,15 +31,6 @@ double IrResponse(double gapMm);
 /// from the sensor and `cosAngle` = cos of the angle between the sensor's axis and the lamp:
 /// 450·cos(1.5θ)·(range − d)/range within ±60° and the range, else 0.
 double LightDrop(double distanceMm, double cosAngle, double intensity, double rangeMm);
-/// LightDrop within the range and the cone (distanceMm < rangeMm, cosAngle >= 0.5; anything
-/// else gives a meaningless value), inline for loops over the sensors.
-inline double LightDropInCone(double distanceMm, double cosAngle, double intensity, double rangeMm) {
-  // cos(1.5θ) = 4c³ − 3c with c = cos(θ/2) = sqrt((1 + cos θ) / 2): no trigonometry needed.
-  double half = std::sqrt((1.0 + cosAngle) * 0.5);
-  double cos15 = 4.0 * half * half * half - 3.0 * half;
-  if (cos15 < 0) cos15 = 0;
-  return 450.0 * intensity * cos15 * (rangeMm - distanceMm) / rangeMm;
-}
 
 /// Sensor readings of one robot: 8 IR (0..1023, higher = nearer) and 8 ambient light
 /// (≈500 dark .. ≈50 facing a lamp), as integers like the real robot's.

@@ -37,8 +37,8 @@ double DistanceToSolid(Vec2 p, const Solid& s) {
   return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
 }
 
-// A robot's sensors in the world frame, one array per coordinate so that loops over the
-// sensors vectorise.
+// A robot's sensors in the world frame, placed once per reading (one array per coordinate,
+// for the loops over all eight).
 struct PlacedSensors {
   double x[kSensorCount], y[kSensorCount];    // positions, mm
   double ax[kSensorCount], ay[kSensorCount];  // unit axes
@@ -77,7 +77,8 @@ bool MayReachWall(Vec2 p, double reach, Vec2 arena) {
   return p.x < r || p.y < r || p.x > arena.x - r || p.y > arena.y - r;
 }
 
-// Whether the segment from `p` along the unit `dir` for `length` may end at or beyond a wall.
+// Whether the segment from `p` along the unit `dir` for `length` may reach a wall (its
+// bounding box comes within 1 mm of one, or it starts outside the arena).
 bool SegmentMayReachWall(Vec2 p, Vec2 dir, double length, Vec2 arena) {
   Vec2 e = p + length * dir;
   return Min(p.x, e.x) < kCullSlackMm || Min(p.y, e.y) < kCullSlackMm ||
@@ -160,22 +161,27 @@ void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
   }
 }
 
-// LightDrop of one emitter at every sensor, 0 where it does not light the sensor. Straight-line
-// code over the sensors (the compiler evaluates two or more at once), each lane doing exactly
-// the operations LightDrop does for that sensor alone.
+// LightDrop of one emitter at every sensor, 0 where it does not light the sensor. Most
+// sensors face away from a given emitter or lie beyond its range: cheap tests without square
+// roots or divisions settle those first, and only the others take the exact path (the
+// operations the light model always did, in the same order).
 void LightDrops(const PlacedSensors& s, const double sourceX[kSensorCount], const double sourceY[kSensorCount],
                 double intensity, double range, double drop[kSensorCount]) {
+  const double beyond = (range + kCullSlackMm) * (range + kCullSlackMm);
   for (int i = 0; i < kSensorCount; ++i) {
     double dx = sourceX[i] - s.x[i], dy = sourceY[i] - s.y[i];
-    double dist = std::sqrt(dx * dx + dy * dy);
-    // Every lane divides (by 1 for a source at the sensor, whose result is not used) and
-    // compares without branching.
-    bool apart = dist > 1e-9;
-    double cosAngle = (s.ax[i] * dx + s.ay[i] * dy) / (apart ? dist : 1.0);
-    cosAngle = apart ? cosAngle : 1.0;
-    double d = LightDropInCone(dist, cosAngle, intensity, range);
-    bool lit = (dist < range) & (cosAngle >= 0.5) & (d > 0);
-    drop[i] = lit ? d : 0;
+    double lengthSq = dx * dx + dy * dy;
+    double along = s.ax[i] * dx + s.ay[i] * dy;
+    // A source over 1 mm away lights a sensor only within its range and within ±60° of the
+    // axis, where cos = along / length >= 0.5, so 4 along² >= length² (4.01 covers rounding).
+    bool dark = lengthSq > 1 && (lengthSq > beyond || along <= 0 || 4.01 * along * along < lengthSq);
+    drop[i] = 0;
+    if (dark) continue;
+    double dist = std::sqrt(lengthSq);
+    if (dist >= range) continue;
+    double cosAngle = dist > 1e-9 ? along / dist : 1.0;
+    double d = LightDrop(dist, cosAngle, intensity, range);
+    if (d > 0) drop[i] = d;
   }
 }
 

@@ -74,12 +74,13 @@ WorldDef RandomWorld(base::Rng& rng) {
   return def;
 }
 
-// A pose anywhere, hugging a wall, in a corner, or next to (or inside) an object.
+// A pose anywhere, hugging a wall, in a corner, with a sensor on an object, or next to (or
+// inside) an object.
 Pose RandomPose(base::Rng& rng, const WorldDef& def) {
   Pose p;
   p.heading = Uniform(rng, -base::kPi, base::kPi);
   const Vec2 size = def.size;
-  switch (base::UniformInt(rng, 4)) {
+  switch (base::UniformInt(rng, 5)) {
     case 0:
       p.pos = {Uniform(rng, 0, size.x), Uniform(rng, 0, size.y)};
       break;
@@ -94,6 +95,12 @@ Pose RandomPose(base::Rng& rng, const WorldDef& def) {
       p.pos = {base::UniformInt(rng, 2) ? Uniform(rng, 20, 90) : size.x - Uniform(rng, 20, 90),
                base::UniformInt(rng, 2) ? Uniform(rng, 20, 90) : size.y - Uniform(rng, 20, 90)};
       break;
+    case 3: {  // a sensor on (or within rounding of) an object's centre, a lamp's say
+      Vec2 at = def.objects.empty() ? Vec2{size.x / 2, size.y / 2}
+                                    : def.objects[base::UniformInt(rng, static_cast<std::uint32_t>(def.objects.size()))].pos;
+      p.pos = at - Rotate(MakeRot(p.heading), SensorMountAt(static_cast<int>(base::UniformInt(rng, kSensorCount))).pos);
+      break;
+    }
     default: {
       Vec2 near = def.objects.empty() ? Vec2{size.x / 2, size.y / 2}
                                       : def.objects[base::UniformInt(rng, static_cast<std::uint32_t>(def.objects.size()))].pos;
@@ -296,5 +303,5 @@ TEST_CASE("golden hash of raw sensor values in random worlds", "[sim][sensors][g
       }
     }
   }
-  CHECK(h.HexDigest() == "e5c3ee66ba345c15");
+  CHECK(h.HexDigest() == "a332c71ef4b02735");
 }
