@@ -284,8 +284,10 @@ void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
     }
   }
   obstacles_.Build(origin, extent, kCellMm, obstacles);
-  // Cells a quarter of the widest reach across: an emitter is listed in at most ~10 x 10.
-  emitters_.Build(origin, extent, Max(kCellMm, widestReach / 4), emitters);
+  // Cells a quarter of the widest reach across, so that an emitter is listed in at most
+  // ~10 x 10 of them, and no more than ~65,000 cells in a huge arena.
+  double emitterCellMm = Max(Max(kCellMm, widestReach / 4), std::sqrt(extent.x * extent.y / 65536));
+  emitters_.Build(origin, extent, emitterCellMm, emitters);
   stamp_.assign(objects.size(), 0);
   queryId_ = 0;
 }

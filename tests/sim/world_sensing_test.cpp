@@ -22,7 +22,7 @@ namespace {
 
 double Uniform(base::Rng& rng, double lo, double hi) { return base::UniformReal(rng, lo, hi); }
 
-ObjectDef RandomObject(base::Rng& rng, Vec2 arena) {
+ObjectDef RandomObject(base::Rng& rng, Vec2 arena, double maxRange) {
   const ObjectType types[] = {ObjectType::kBrick, ObjectType::kCork, ObjectType::kBox, ObjectType::kLamp,
                               ObjectType::kLightBox};
   ObjectDef o;
@@ -32,7 +32,7 @@ ObjectDef RandomObject(base::Rng& rng, Vec2 arena) {
   o.size = {Uniform(rng, 5, 200), Uniform(rng, 5, 200)};
   o.angle = Uniform(rng, -180, 180);
   o.radius = Uniform(rng, 3, 40);
-  o.range = Uniform(rng, 20, 400);
+  o.range = Uniform(rng, 20, maxRange);
   o.intensity = Uniform(rng, 0.2, 2);
   return o;
 }
@@ -64,10 +64,13 @@ struct TestWorld {
 
 WorldDef RandomWorld(base::Rng& rng) {
   WorldDef def;
-  def.size = {Uniform(rng, 150, 1500), Uniform(rng, 150, 1500)};
+  // One world in ten is huge, with lamps that reach far (coarser cells for the lamps).
+  const bool huge = base::UniformInt(rng, 10) == 0;
+  const double side = huge ? 30000 : 1500;
+  def.size = {Uniform(rng, 150, side), Uniform(rng, 150, side)};
   def.lightOcclusion = base::UniformInt(rng, 2) == 1;
   int objects = static_cast<int>(base::UniformInt(rng, 40));
-  for (int i = 0; i < objects; ++i) def.objects.push_back(RandomObject(rng, def.size));
+  for (int i = 0; i < objects; ++i) def.objects.push_back(RandomObject(rng, def.size, huge ? 20000 : 400));
   int robots = 1 + static_cast<int>(base::UniformInt(rng, 4));
   for (int i = 0; i < robots; ++i)
     def.robots.push_back({{Uniform(rng, 0, def.size.x), Uniform(rng, 0, def.size.y)}, Uniform(rng, -180, 180)});
@@ -303,5 +306,5 @@ TEST_CASE("golden hash of raw sensor values in random worlds", "[sim][sensors][g
       }
     }
   }
-  CHECK(h.HexDigest() == "a332c71ef4b02735");
+  CHECK(h.HexDigest() == "d670f1e4dddffcbc");
 }
