@@ -8,6 +8,16 @@ namespace kgp::sim {
 namespace {
 
 constexpr double kIrNoiseFloor = 7;  // readings under this are replaced by U{0..6}
+// Slack in the conservative bound tests that skip rays, solids and lamps: far more than the
+// rounding in them (well under 1e-9 mm at the largest coordinates), far less than anything seen.
+constexpr double kCullSlackMm = 1;
+
+// Distance from the robot's centre to its farthest sensor, mm.
+double SensorMountRadius() {
+  double r = 0;
+  for (int i = 0; i < kSensorCount; ++i) r = Max(r, Length(SensorMountAt(i).pos));
+  return r;
+}
 
 // Distance along `dir` from `p` (inside the arena) to the nearest wall.
 double RayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
@@ -27,9 +37,31 @@ double DistanceToSolid(Vec2 p, const Solid& s) {
   return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
 }
 
-bool IsStaticObstacle(const ObjectSlot& o) {
-  return o.alive && IsObstacle(o.def.type) && o.def.type != ObjectType::kBox;
+// A robot's sensors in the world frame, placed once per reading (one array per coordinate,
+// for the loops over all eight).
+struct PlacedSensors {
+  double x[kSensorCount], y[kSensorCount];    // positions, mm
+  double ax[kSensorCount], ay[kSensorCount];  // unit axes
+  Vec2 Pos(int i) const { return {x[i], y[i]}; }
+  Vec2 Axis(int i) const { return {ax[i], ay[i]}; }
+};
+
+PlacedSensors PlaceSensors(const SensorGeometry& g, const Pose& pose, Rot rot) {
+  PlacedSensors s;
+  for (int i = 0; i < kSensorCount; ++i) {
+    Vec2 p = pose.pos + Rotate(rot, g.pos[i]);
+    Vec2 axis = Rotate(rot, g.axis[i]);
+    s.x[i] = p.x;
+    s.y[i] = p.y;
+    s.ax[i] = axis.x;
+    s.ay[i] = axis.y;
+  }
+  return s;
 }
+
+// [SECTION] Bound tests ---------------------------------------------------------------------------
+// Conservative: each says "maybe" whenever the exact test could say yes, so skipping what
+// they reject changes no result (a ray that meets nothing within its length reads nothing).
 
 // Whether any ray of a sensor at `p` facing `axis` could reach the solid: it must lie within
 // reach and not wholly behind the sensor (every ray points forward of the sensor's plane).
@@ -39,13 +71,40 @@ bool MaybeInView(Vec2 p, Vec2 axis, double reach, const Solid& s) {
   return LengthSquared(d) < r * r && Dot(d, axis) > -s.boundRadius;
 }
 
-double IrValue(const World::Impl& w, const WorldDef& def, Vec2 p, Rot rot, int i,
+// Whether a wall (or the outside, for a point beyond one) lies within `reach` of `p`.
+bool MayReachWall(Vec2 p, double reach, Vec2 arena) {
+  double r = reach + kCullSlackMm;
+  return p.x < r || p.y < r || p.x > arena.x - r || p.y > arena.y - r;
+}
+
+// Whether the segment from `p` along the unit `dir` for `length` may reach a wall (its
+// bounding box comes within 1 mm of one, or it starts outside the arena).
+bool SegmentMayReachWall(Vec2 p, Vec2 dir, double length, Vec2 arena) {
+  Vec2 e = p + length * dir;
+  return Min(p.x, e.x) < kCullSlackMm || Min(p.y, e.y) < kCullSlackMm ||
+         Max(p.x, e.x) > arena.x - kCullSlackMm || Max(p.y, e.y) > arena.y - kCullSlackMm;
+}
+
+// Whether the segment from `p` along the unit `dir` for `length` may meet the solid: it must
+// pass through the solid's bounding circle.
+bool SegmentMayMeet(Vec2 p, Vec2 dir, double length, const Solid& s) {
+  Vec2 d = s.center - p;
+  double r = s.boundRadius + kCullSlackMm;
+  double along = Dot(d, dir);     // where the centre's foot lies along the ray
+  double across = Cross(dir, d);  // how far the centre lies off the ray's line
+  return along > -r && along < length + r && across * across < r * r;
+}
+
+// [SECTION] Sensor models -------------------------------------------------------------------------
+
+// Each ray's value comes from the nearest of the walls and the solids it meets within its
+// length; the bound tests skip the walls and solids it cannot meet, and a sensor with nothing
+// in reach casts no ray at all.
+double IrValue(const SensorGeometry& g, Vec2 arena, Vec2 p, Vec2 axis, Rot rot, int i,
                const std::vector<Solid>& solids) {
-  const SensorGeometry& g = w.sensors;
   constexpr int kMaxCandidates = 32;
   const Solid* candidates[kMaxCandidates];
   int n = 0;
-  Vec2 axis = Rotate(rot, g.axis[i]);
   for (const Solid& s : solids) {
     if (!MaybeInView(p, axis, g.maxRayLength, s)) continue;
     if (n == kMaxCandidates) {  // a crowded spot: test every solid
@@ -54,15 +113,21 @@ double IrValue(const World::Impl& w, const WorldDef& def, Vec2 p, Rot rot, int i
     }
     candidates[n++] = &s;
   }
+  if (n == 0 && !MayReachWall(p, g.maxRayLength, arena)) return 0;
   double value = 0;
   for (const SensorRay& ray : g.rays[i]) {
     Vec2 dir = Rotate(rot, ray.dir);
-    double maxT = (g.inset[i] + kIrReachMm) / ray.cosOffset;
-    double t = Min(RayWalls(p, dir, def.size), maxT + 1);
+    const double maxT = ray.length;
+    // Beyond maxT nothing is seen, so a wall known to lie farther counts as maxT + 1.
+    double t = maxT + 1;
+    if (SegmentMayReachWall(p, dir, maxT, arena)) t = Min(RayWalls(p, dir, arena), t);
+    auto cast = [&](const Solid& s) {
+      if (SegmentMayMeet(p, dir, maxT, s)) t = Min(t, RaySolid(p, dir, s, maxT));
+    };
     if (n >= 0) {
-      for (int k = 0; k < n; ++k) t = Min(t, RaySolid(p, dir, *candidates[k], maxT));
+      for (int k = 0; k < n; ++k) cast(*candidates[k]);
     } else {
-      for (const Solid& s : solids) t = Min(t, RaySolid(p, dir, s, maxT));
+      for (const Solid& s : solids) cast(s);
     }
     if (t > maxT) continue;
     value += ray.weight * IrResponse(t * ray.cosOffset - g.inset[i]);
@@ -76,42 +141,73 @@ bool Occluded(Vec2 p, Vec2 lamp, int emitter, const std::vector<Solid>& solids) 
   if (dist <= 0) return false;
   Vec2 dir = (1.0 / dist) * d;
   for (const Solid& s : solids)
-    if (s.object != emitter && RaySolid(p, dir, s, dist) < dist - 1e-6) return true;
+    if (s.object != emitter && SegmentMayMeet(p, dir, dist, s) && RaySolid(p, dir, s, dist) < dist - 1e-6)
+      return true;
   return false;
 }
 
 // The light emitters that may reach some sensor of a robot centred at `center`, in object
 // order: a sensor lies within mountRadius of the centre, so an emitter farther than its range
-// plus that (and 1 mm for rounding) is dark to all of them, and LightValue's result is the same
-// as over every object.
+// plus that (and 1 mm for rounding) is dark to all of them, and LightValues' result is the same
+// as over every object. The grid lists the candidates near `center`, in object order.
 void GatherEmitters(const World::Impl& w, Vec2 center, std::vector<int>* out) {
   out->clear();
-  for (std::size_t k = 0; k < w.objects.size(); ++k) {
-    const ObjectSlot& o = w.objects[k];
-    if (!o.alive || !EmitsLight(o.def.type)) continue;
+  for (int k : w.grid.EmittersNear(center)) {
+    const ObjectSlot& o = w.objects[static_cast<std::size_t>(k)];
     double reach = o.def.range + w.sensors.mountRadius + 1;
     bool near = o.def.type == ObjectType::kLamp ? LengthSquared(o.def.pos - center) < reach * reach
                                                 : DistanceToSolid(center, o.solid) < reach;
-    if (near) out->push_back(static_cast<int>(k));
+    if (near) out->push_back(k);
   }
 }
 
-double LightValue(const World::Impl& w, const WorldDef& def, Vec2 p, Vec2 axis, const std::vector<int>& emitters,
-                  const std::vector<Solid>& solids) {
-  double value = kLightDark;
+// LightDrop of one emitter at every sensor, 0 where it does not light the sensor. Most
+// sensors face away from a given emitter or lie beyond its range: cheap tests without square
+// roots or divisions settle those first, and only the others take the exact path (the
+// operations the light model always did, in the same order).
+void LightDrops(const PlacedSensors& s, const double sourceX[kSensorCount], const double sourceY[kSensorCount],
+                double intensity, double range, double drop[kSensorCount]) {
+  const double beyond = (range + kCullSlackMm) * (range + kCullSlackMm);
+  for (int i = 0; i < kSensorCount; ++i) {
+    double dx = sourceX[i] - s.x[i], dy = sourceY[i] - s.y[i];
+    double lengthSq = dx * dx + dy * dy;
+    double along = s.ax[i] * dx + s.ay[i] * dy;
+    // A source over 1 mm away lights a sensor only within its range and within ±60° of the
+    // axis, where cos = along / length >= 0.5, so 4 along² >= length² (4.01 covers rounding).
+    bool dark = lengthSq > 1 && (lengthSq > beyond || along <= 0 || 4.01 * along * along < lengthSq);
+    drop[i] = 0;
+    if (dark) continue;
+    double dist = std::sqrt(lengthSq);
+    if (dist >= range) continue;
+    double cosAngle = dist > 1e-9 ? along / dist : 1.0;
+    double d = LightDrop(dist, cosAngle, intensity, range);
+    if (d > 0) drop[i] = d;
+  }
+}
+
+// The light readings: from 500, each emitter in object order takes its drop off each sensor it
+// lights (unless an obstacle is in the way, with light occlusion), down to at most 50.
+void LightValues(const World::Impl& w, bool occlusion, const PlacedSensors& s, const std::vector<int>& emitters,
+                 const std::vector<Solid>& solids, double light[kSensorCount]) {
+  for (int i = 0; i < kSensorCount; ++i) light[i] = kLightDark;
   for (int k : emitters) {
     const ObjectSlot& o = w.objects[static_cast<std::size_t>(k)];
-    Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(p, o.solid.rect);
-    Vec2 d = source - p;
-    double dist = Length(d);
-    if (dist >= o.def.range) continue;
-    double cosAngle = dist > 1e-9 ? Dot(axis, d) / dist : 1.0;
-    double drop = LightDrop(dist, cosAngle, o.def.intensity, o.def.range);
-    if (drop <= 0) continue;
-    if (def.lightOcclusion && Occluded(p, source, k, solids)) continue;
-    value -= drop;
+    double sourceX[kSensorCount], sourceY[kSensorCount];  // where the light comes from
+    for (int i = 0; i < kSensorCount; ++i) {
+      Vec2 source = o.def.type == ObjectType::kLamp ? o.def.pos : NearestPointOnRect(s.Pos(i), o.solid.rect);
+      sourceX[i] = source.x;
+      sourceY[i] = source.y;
+    }
+    double drop[kSensorCount];
+    LightDrops(s, sourceX, sourceY, o.def.intensity, o.def.range, drop);
+    if (!occlusion) {
+      for (int i = 0; i < kSensorCount; ++i) light[i] -= drop[i];  // x - 0 is x, bit for bit
+      continue;
+    }
+    for (int i = 0; i < kSensorCount; ++i)
+      if (drop[i] > 0 && !Occluded(s.Pos(i), {sourceX[i], sourceY[i]}, k, solids)) light[i] -= drop[i];
   }
-  return value < kLightBrightest ? kLightBrightest : value;
+  for (int i = 0; i < kSensorCount; ++i) light[i] = light[i] < kLightBrightest ? kLightBrightest : light[i];
 }
 
 std::int32_t RoundToInt(double v) { return static_cast<std::int32_t>(std::floor(v + 0.5)); }
@@ -126,60 +222,96 @@ std::int32_t ClampReading(double v, double hi) {
 
 // [SECTION] StaticGrid ----------------------------------------------------------------------------
 
-int StaticGrid::CellX(double x) const {
-  int c = static_cast<int>(std::floor((x - origin_.x) / kCellMm));
-  return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
-}
-
-int StaticGrid::CellY(double y) const {
-  int c = static_cast<int>(std::floor((y - origin_.y) / kCellMm));
-  return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
-}
-
-void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
-  const double margin = 2 * kCellMm;  // objects may stick out of the arena a little
-  origin_ = {-margin, -margin};
-  nx_ = static_cast<int>(std::ceil((arena.x + 2 * margin) / kCellMm));
-  ny_ = static_cast<int>(std::ceil((arena.y + 2 * margin) / kCellMm));
-  auto forEachCover = [&](auto&& visit) {  // every (cell, obstacle) whose bounds meet, obstacles in order
-    for (std::size_t k = 0; k < objects.size(); ++k) {
-      if (!IsStaticObstacle(objects[k])) continue;
-      const Solid& s = objects[k].solid;
-      Vec2 lo{s.center.x - s.boundRadius, s.center.y - s.boundRadius};
-      Vec2 hi{s.center.x + s.boundRadius, s.center.y + s.boundRadius};
-      for (int y = CellY(lo.y); y <= CellY(hi.y); ++y)
-        for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) visit(static_cast<std::size_t>(y) * nx_ + x, static_cast<int>(k));
-    }
+void CellLists::Build(Vec2 origin, Vec2 extent, double cellMm, const std::vector<Box>& boxes) {
+  cellMm_ = cellMm;
+  origin_ = origin;
+  nx_ = static_cast<int>(std::ceil(extent.x / cellMm));
+  ny_ = static_cast<int>(std::ceil(extent.y / cellMm));
+  auto forEachCover = [&](auto&& visit) {  // every (cell, slot) whose box meets the cell, boxes in order
+    for (const Box& b : boxes)
+      for (int y = CellY(b.lo.y); y <= CellY(b.hi.y); ++y)
+        for (int x = CellX(b.lo.x); x <= CellX(b.hi.x); ++x) visit(static_cast<std::size_t>(y) * nx_ + x, b.slot);
   };
-  // Two passes over the obstacles: count per cell, then fill (a compact CSR layout; no list per
-  // cell, which made large arenas slow to build).
+  // Two passes: count per cell, then fill.
   cellStart_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   forEachCover([&](std::size_t c, int) { ++cellStart_[c + 1]; });
   for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
   items_.assign(static_cast<std::size_t>(cellStart_.back()), 0);
   std::vector<int> next(cellStart_.begin(), cellStart_.end() - 1);
-  forEachCover([&](std::size_t c, int k) { items_[static_cast<std::size_t>(next[c]++)] = k; });
+  forEachCover([&](std::size_t c, int slot) { items_[static_cast<std::size_t>(next[c]++)] = slot; });
+}
+
+int CellLists::CellX(double x) const {
+  int c = static_cast<int>(std::floor((x - origin_.x) / cellMm_));
+  return c < 0 ? 0 : (c >= nx_ ? nx_ - 1 : c);
+}
+
+int CellLists::CellY(double y) const {
+  int c = static_cast<int>(std::floor((y - origin_.y) / cellMm_));
+  return c < 0 ? 0 : (c >= ny_ ? ny_ - 1 : c);
+}
+
+CellLists::Range CellLists::Row(int y, int x0, int x1) const {
+  // The cells of a row are consecutive, and so are their lists.
+  std::size_t first = static_cast<std::size_t>(y) * nx_ + x0;
+  std::size_t last = static_cast<std::size_t>(y) * nx_ + x1 + 1;
+  return {items_.data() + cellStart_[first], items_.data() + cellStart_[last]};
+}
+
+void StaticGrid::Build(Vec2 arena, const std::vector<ObjectSlot>& objects) {
+  const double margin = 2 * kCellMm;  // objects may stick out of the arena a little
+  const Vec2 origin{-margin, -margin}, extent{arena.x + 2 * margin, arena.y + 2 * margin};
+  std::vector<CellLists::Box> obstacles, emitters;
+  boxes_.clear();
+  double widestReach = 0;
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    const ObjectSlot& o = objects[k];
+    if (!o.alive) continue;
+    const int slot = static_cast<int>(k);
+    const Solid& s = o.solid;
+    if (o.def.type == ObjectType::kBox) boxes_.push_back(slot);
+    else if (IsObstacle(o.def.type))
+      obstacles.push_back({slot, {s.center.x - s.boundRadius, s.center.y - s.boundRadius},
+                           {s.center.x + s.boundRadius, s.center.y + s.boundRadius}});
+    if (EmitsLight(o.def.type)) {
+      // GatherEmitters' test, with 1 mm more for rounding: within `reach` of the lamp, or of
+      // the light box's bounds.
+      double reach = o.def.range + SensorMountRadius() + 1 + kCullSlackMm;
+      Vec2 lo = o.def.pos, hi = o.def.pos;
+      if (o.def.type != ObjectType::kLamp) RectBounds(s.rect, &lo, &hi);
+      emitters.push_back({slot, {lo.x - reach, lo.y - reach}, {hi.x + reach, hi.y + reach}});
+      widestReach = Max(widestReach, reach);
+    }
+  }
+  obstacles_.Build(origin, extent, kCellMm, obstacles);
+  // Cells a quarter of the widest reach across, so that an emitter is listed in at most
+  // ~10 x 10 of them, and no more than ~65,000 cells in a huge arena.
+  double emitterCellMm = Max(Max(kCellMm, widestReach / 4), std::sqrt(extent.x * extent.y / 65536));
+  emitters_.Build(origin, extent, emitterCellMm, emitters);
   stamp_.assign(objects.size(), 0);
   queryId_ = 0;
 }
 
 void StaticGrid::Query(Vec2 lo, Vec2 hi, std::vector<int>* out) const {
-  if (items_.empty()) return;
+  if (obstacles_.Empty()) return;
   if (++queryId_ == 0) {  // wrapped: reset the stamps
     std::fill(stamp_.begin(), stamp_.end(), 0);
     queryId_ = 1;
   }
-  for (int y = CellY(lo.y); y <= CellY(hi.y); ++y) {
-    for (int x = CellX(lo.x); x <= CellX(hi.x); ++x) {
-      std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-      for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
-        int k = items_[i];
-        if (stamp_[k] == queryId_) continue;
-        stamp_[k] = queryId_;
-        out->push_back(k);
-      }
+  const int x0 = obstacles_.CellX(lo.x), x1 = obstacles_.CellX(hi.x);
+  for (int y = obstacles_.CellY(lo.y); y <= obstacles_.CellY(hi.y); ++y) {
+    for (int k : obstacles_.Row(y, x0, x1)) {
+      if (stamp_[k] == queryId_) continue;
+      stamp_[k] = queryId_;
+      out->push_back(k);
     }
   }
+}
+
+CellLists::Range StaticGrid::EmittersNear(Vec2 p) const {
+  if (emitters_.Empty()) return {nullptr, nullptr};
+  const int x = emitters_.CellX(p.x);
+  return emitters_.Row(emitters_.CellY(p.y), x, x);
 }
 
 // [SECTION] Shapes and queries --------------------------------------------------------------------
@@ -212,10 +344,10 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
   SensorGeometry g;
   const double radius = k.diameter * 0.5;
   const int n = k.irRays < 1 ? 1 : k.irRays;
+  g.mountRadius = SensorMountRadius();
   for (int i = 0; i < kSensorCount; ++i) {
     const SensorMount& m = SensorMountAt(i);
     g.pos[i] = m.pos;
-    g.mountRadius = Max(g.mountRadius, Length(m.pos));
     Rot facing = MakeRot(m.facingDeg * base::kDegToRad);
     g.axis[i] = Rotate(facing, {1, 0});
     g.inset[i] = radius - Dot(m.pos, g.axis[i]);
@@ -225,9 +357,9 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k) {
       double offsetDeg = n == 1 ? 0 : -k.irConeDeg + 2 * k.irConeDeg * r / (n - 1);
       double weight = 1 + ((n - 1) / 2.0 - std::fabs(r - (n - 1) / 2.0));
       Rot off = MakeRot(offsetDeg * base::kDegToRad);
-      g.rays[i].push_back({Rotate(facing, Rotate(off, {1, 0})), off.c, weight});
-      total += weight;
       double length = (g.inset[i] + kIrReachMm) / off.c;
+      g.rays[i].push_back({Rotate(facing, Rotate(off, {1, 0})), off.c, weight, length});
+      total += weight;
       if (length > g.maxRayLength) g.maxRayLength = length;
     }
     for (SensorRay& ray : g.rays[i]) ray.weight /= total;
@@ -241,9 +373,10 @@ void GatherSolids(const World::Impl& w, const WorldDef& def, Vec2 center, double
   w.scratchSlots.clear();
   w.grid.Query({center.x - radius, center.y - radius}, {center.x + radius, center.y + radius}, &w.scratchSlots);
   for (int k : w.scratchSlots) out->push_back(w.objects[k].solid);
-  for (const ObjectSlot& o : w.objects)
-    if (o.alive && o.def.type == ObjectType::kBox && DistanceToSolid(center, o.solid) < radius)
-      out->push_back(o.solid);
+  for (int k : w.grid.Boxes()) {
+    const Solid& s = w.objects[static_cast<std::size_t>(k)].solid;
+    if (DistanceToSolid(center, s) < radius) out->push_back(s);
+  }
   if (!withRobots) return;
   for (std::size_t r = 0; r < w.robots.size(); ++r) {
     const RobotSlot& other = w.robots[r];
@@ -270,16 +403,11 @@ void Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& sol
 void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int self,
               const std::vector<Solid>& solids, double ir[kSensorCount], double light[kSensorCount]) {
   Rot rot = MakeRot(pose.heading);
-  // IR is zero everywhere unless something is within reach of some ray.
-  double walls = Min(Min(pose.pos.x, def.size.x - pose.pos.x),
-                           Min(pose.pos.y, def.size.y - pose.pos.y));
-  bool anythingNear = !solids.empty() || walls - w.radius < w.sensors.maxRayLength;
+  const PlacedSensors sensors = PlaceSensors(w.sensors, pose, rot);
+  for (int i = 0; i < kSensorCount; ++i)
+    ir[i] = IrValue(w.sensors, def.size, sensors.Pos(i), sensors.Axis(i), rot, i, solids);
   GatherEmitters(w, pose.pos, &w.scratchEmitters);
-  for (int i = 0; i < kSensorCount; ++i) {
-    Vec2 p = pose.pos + Rotate(rot, w.sensors.pos[i]);
-    ir[i] = anythingNear ? IrValue(w, def, p, rot, i, solids) : 0;
-    light[i] = LightValue(w, def, p, Rotate(rot, w.sensors.axis[i]), w.scratchEmitters, solids);
-  }
+  LightValues(w, def.lightOcclusion, sensors, w.scratchEmitters, solids, light);
   (void)self;
 }
 
