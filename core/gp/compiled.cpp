@@ -57,7 +57,9 @@ class Dag {
   // Slots of the live inputs, parameters and constants (the chunk's leaf area); returns the
   // first free slot.
   std::size_t PlaceLeaves(const std::vector<bool>& live, Chunk* chunk, std::vector<std::uint16_t>* slot) const;
-  void EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, Chunk* chunk) const;
+  std::vector<int> Schedule(const std::vector<int>& results) const;
+  // Emits value id; `previous` is the value computed just before (−1 if none).
+  void EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, int previous, Chunk* chunk) const;
   bool IsConstant(int v) const { return values_[static_cast<std::size_t>(v)].kind == ValueKind::kConstant; }
   std::int32_t ConstantOf(int v) const { return values_[static_cast<std::size_t>(v)].number; }
   bool Is(int v, std::int32_t constant) const { return IsConstant(v) && ConstantOf(v) == constant; }
@@ -242,7 +244,48 @@ std::size_t Dag::PlaceLeaves(const std::vector<bool>& live, Chunk* chunk, std::v
   return next;
 }
 
-void Dag::EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, Chunk* chunk) const {
+// The live operations in emission order: a post-order walk from the results in which each
+// operation's operands come in order of height, the highest last, so that the operand on the
+// longest chain is the one computed just before its user.
+std::vector<int> Dag::Schedule(const std::vector<int>& results) const {
+  std::vector<int> height(values_.size(), 0);  // longest chain of operations down to a leaf
+  for (std::size_t id = 0; id < values_.size(); ++id) {
+    const int* operands = OperandsOf(values_[id]);
+    for (int k = 0; k < OperandCount(values_[id]); ++k)
+      height[id] = std::max(height[id], height[static_cast<std::size_t>(operands[k])] + 1);
+  }
+  std::vector<int> order;
+  std::vector<bool> emitted(values_.size(), false);
+  std::vector<std::pair<int, bool>> todo;  // (value, operands pushed)
+  std::vector<int> children;
+  for (int r : results) {
+    todo.push_back({r, false});
+    while (!todo.empty()) {
+      const auto [id, expanded] = todo.back();
+      const Value& v = values_[static_cast<std::size_t>(id)];
+      if (emitted[static_cast<std::size_t>(id)] || v.kind != ValueKind::kOperation) {
+        todo.pop_back();
+        continue;
+      }
+      if (expanded) {
+        todo.pop_back();
+        emitted[static_cast<std::size_t>(id)] = true;
+        order.push_back(id);
+        continue;
+      }
+      todo.back().second = true;
+      const int* operands = OperandsOf(v);
+      children.assign(operands, operands + OperandCount(v));
+      std::stable_sort(children.begin(), children.end(), [&](int x, int y) {
+        return height[static_cast<std::size_t>(x)] > height[static_cast<std::size_t>(y)];
+      });
+      for (int c : children) todo.push_back({c, false});  // the lowest on top: walked first
+    }
+  }
+  return order;
+}
+
+void Dag::EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, int previous, Chunk* chunk) const {
   const Value& v = values_[id];
   const int* operands = OperandsOf(v);
   auto slotOf = [&](int k) { return slot[static_cast<std::size_t>(operands[k])]; };
@@ -255,10 +298,15 @@ void Dag::EmitOperation(std::size_t id, const std::vector<std::uint16_t>& slot, 
     chunk->code.push_back(ins);
     return;
   }
-  ins.a = slotOf(0);
-  ins.b = slotOf(1);
-  chunk->code.push_back(ins);
-  if (v.op == VmOp::kIfLte) chunk->code.push_back({VmOp::kOperands, 0, 0, slotOf(2), slotOf(3)});
+  // Words holding operands k and k + 1 of v; an operand in the accumulator reads slot 0.
+  auto word = [&](VmOp op, std::uint16_t dst, int k) {
+    VmInstruction w{op, 0, dst, slotOf(k), slotOf(k + 1)};
+    if (operands[k] == previous) w.argCount |= kVmAccA, w.a = 0;
+    if (operands[k + 1] == previous) w.argCount |= kVmAccB, w.b = 0;
+    return w;
+  };
+  chunk->code.push_back(word(v.op, slot[id], 0));
+  if (v.op == VmOp::kIfLte) chunk->code.push_back(word(VmOp::kOperands, 0, 2));
 }
 
 Chunk Dag::Emit(const std::vector<int>& results, const CompiledFunctions& functions, std::size_t* stackSize) const {
@@ -267,11 +315,13 @@ Chunk Dag::Emit(const std::vector<int>& results, const CompiledFunctions& functi
   std::vector<std::uint16_t> slot(values_.size(), 0);
   std::size_t next = PlaceLeaves(live, &chunk, &slot);
   std::size_t callStack = 0;  // the deepest call's need
-  for (std::size_t id = 0; id < values_.size(); ++id) {
-    if (!live[id] || values_[id].kind != ValueKind::kOperation) continue;
-    slot[id] = Slot(next++);
-    EmitOperation(id, slot, &chunk);
-    if (values_[id].op == VmOp::kCall) callStack = std::max(callStack, functions.StackSize(values_[id].number));
+  int previous = -1;          // the value in the accumulator
+  for (int id : Schedule(results)) {
+    const auto at = static_cast<std::size_t>(id);
+    slot[at] = Slot(next++);
+    EmitOperation(at, slot, previous, &chunk);
+    previous = id;
+    if (values_[at].op == VmOp::kCall) callStack = std::max(callStack, functions.StackSize(values_[at].number));
   }
   for (int r : results) chunk.results.push_back(slot[static_cast<std::size_t>(r)]);
   chunk.frameSize = Slot(next);
@@ -343,26 +393,65 @@ std::int32_t CallBody(const VmInstruction& ins, const Chunk& caller, std::int32_
   return frame[body.results[0]];
 }
 
+// x where mask is all ones, y where it is zero: a select the compiler cannot turn into a branch.
+inline std::int32_t Pick(std::uint32_t mask, std::int32_t x, std::int32_t y) {
+  return static_cast<std::int32_t>((static_cast<std::uint32_t>(x) & mask) | (static_cast<std::uint32_t>(y) & ~mask));
+}
+
+// a op b for the eight shared operators (ApplyBinary's semantics): all eight computed, one
+// picked by a tree of selects on the opcode's bits. ApplyBinary picks by indexing an array,
+// which the compiler builds in memory: a store and a load on the accumulator's chain.
+inline std::int32_t SelectBinary(VmOp op, std::int32_t a, std::int32_t b) {
+  const auto code = static_cast<std::uint32_t>(op);
+  const std::uint32_t bit0 = 0u - (code & 1u), bit1 = 0u - (code >> 1 & 1u), bit2 = 0u - (code >> 2 & 1u);
+  const std::int32_t addSub = Pick(bit0, WrapSub(a, b), WrapAdd(a, b));
+  const std::int32_t mulShl = Pick(bit0, ShiftLeft(a, b), WrapMul(a, b));
+  const std::int32_t shrXor = Pick(bit0, a ^ b, ShiftRight(a, b));
+  const std::int32_t orAnd = Pick(bit0, a & b, a | b);
+  return Pick(bit2, Pick(bit1, orAnd, shrXor), Pick(bit1, mulShl, addSub));
+}
+static_assert(static_cast<int>(VmOp::kSub) == 1 && static_cast<int>(VmOp::kMul) == 2 &&
+                  static_cast<int>(VmOp::kShr) == 4 && static_cast<int>(VmOp::kAnd) == 7,
+              "ORDER VMOP: SelectBinary decodes the opcode's bits");
+
+// An operand: its slot, or the accumulator when `flag` is set (a select, not a branch: which
+// operands are flagged is as varied as the code).
+inline std::int32_t Operand(const std::int32_t* fp, std::uint16_t slot, std::uint8_t flags, std::uint8_t flag,
+                            std::int32_t acc) {
+  const std::int32_t value = fp[slot];
+  return (flags & flag) != 0 ? acc : value;
+}
+
 // The dispatch loop. The eight shared operators, nine instructions in ten, are computed without
-// a branch on the opcode (ApplyBinary): measured on evolved populations this beats a switch
+// a branch on the opcode (SelectBinary): measured on evolved populations this beats a switch
 // case per operator, whose indirect jump the varied code keeps mispredicting (docs/gp-methods.md,
-// "Program engine").
+// "Program engine"). acc holds the last result; it is stored to its slot too, for later users.
 void Execute(const Chunk& chunk, std::int32_t* fp, const ProgramInputs& in, const CompiledFunctions& functions) {
+  std::int32_t acc = 0;
   const VmInstruction* end = chunk.code.data() + chunk.code.size();
   for (const VmInstruction* ip = chunk.code.data(); ip != end; ++ip) {
-    if (ip->op <= VmOp::kAnd) {
-      fp[ip->dst] = ApplyBinary(static_cast<BinaryOp>(ip->op), fp[ip->a], fp[ip->b]);
+    const VmInstruction ins = *ip;
+    auto a = [&] { return Operand(fp, ins.a, ins.argCount, kVmAccA, acc); };
+    auto b = [&] { return Operand(fp, ins.b, ins.argCount, kVmAccB, acc); };
+    if (ins.op <= VmOp::kAnd) {
+      acc = SelectBinary(ins.op, a(), b());
+      fp[ins.dst] = acc;
       continue;
     }
-    switch (ip->op) {  // ORDER VMOP
+    switch (ins.op) {  // ORDER VMOP
       case VmOp::kAdd: case VmOp::kSub: case VmOp::kMul: case VmOp::kShl: case VmOp::kShr:
       case VmOp::kXor: case VmOp::kOr: case VmOp::kAnd: break;  // above
-      case VmOp::kDiv: fp[ip->dst] = ProtectedDiv(fp[ip->a], fp[ip->b]); break;
-      case VmOp::kIfLte: fp[ip->dst] = IfLte(fp[ip->a], fp[ip->b], fp[ip[1].a], fp[ip[1].b]); ++ip; break;
+      case VmOp::kDiv: acc = ProtectedDiv(a(), b()); break;
+      case VmOp::kIfLte:
+        acc = IfLte(a(), b(), Operand(fp, ip[1].a, ip[1].argCount, kVmAccA, acc),
+                    Operand(fp, ip[1].b, ip[1].argCount, kVmAccB, acc));
+        ++ip;
+        break;
       case VmOp::kOperands: break;  // consumed by kIfLte
-      case VmOp::kCall: fp[ip->dst] = CallBody(*ip, chunk, fp, in, functions); break;
+      case VmOp::kCall: acc = CallBody(ins, chunk, fp, in, functions); break;
       case VmOp::kCount: break;
     }
+    fp[ins.dst] = acc;
   }
 }
 
@@ -471,6 +560,11 @@ int CompiledProgram::InstructionCount() const { return static_cast<int>(chunk_.c
 
 std::string Disassemble(const Chunk& chunk) {
   auto r = [](std::uint16_t slot) { return " r" + std::to_string(slot); };
+  // Operands of a word: "acc" for one flagged as the accumulator.
+  auto operands = [&](const VmInstruction& w) {
+    return ((w.argCount & kVmAccA) != 0 ? std::string(" acc") : r(w.a)) +
+           ((w.argCount & kVmAccB) != 0 ? std::string(" acc") : r(w.b));
+  };
   std::string out = "frame " + std::to_string(chunk.frameSize) + ", parameters";
   for (std::uint16_t p : chunk.params) out += " ARG" + std::to_string(p);
   out += ", constants";
@@ -484,11 +578,10 @@ std::string Disassemble(const Chunk& chunk) {
       out += " F" + std::to_string(ins.a);
       for (int k = 0; k < ins.argCount; ++k) out += r(chunk.argSlots[ins.b + static_cast<std::size_t>(k)]);
     } else {
-      out += r(ins.a) + r(ins.b);
+      out += operands(ins);
     }
     if (ins.op == VmOp::kIfLte) {
-      const VmInstruction& operands = chunk.code[++i];
-      out += r(operands.a) + r(operands.b);
+      out += operands(chunk.code[++i]);
     }
     out += "\n";
   }

@@ -31,6 +31,12 @@
 //   results  the slots holding the results after the code has run (m1, m2; a body's value;
 //            the eight registers of a linear program with memory).
 //
+// Accumulator. The VM keeps the value of the last instruction in a register as well as in its
+// slot; an operand flagged kVmAccA / kVmAccB is taken from there, so a chain of operations
+// does not wait on store-to-load forwarding through the frame. Instructions are emitted in a
+// post-order walk of the DAG from the results in which each operation's highest operand (the
+// longest chain) comes last, directly before its user.
+//
 // The VM is a switch over a compact instruction array: no computed goto, so it builds with
 // Emscripten too. Run never allocates; the caller owns a VmStack of at least StackSize() slots.
 // The genome stays the individual: sizes and complexities are measured on it, never on the code.
@@ -67,9 +73,16 @@ static_assert(static_cast<int>(VmOp::kAnd) == static_cast<int>(BinaryOp::kAnd) &
 /// One instruction word (8 bytes): slots are frame-relative.
 struct VmInstruction {
   VmOp op = VmOp::kAdd;
-  std::uint8_t argCount = 0;  ///< kCall: the arguments passed (the parameters the body reads)
+  /// kCall: the arguments passed (the parameters the body reads). Any other op: kVmAccA and
+  /// kVmAccB flags (in a kOperands word: for c and d).
+  std::uint8_t argCount = 0;
   std::uint16_t dst = 0, a = 0, b = 0;
 };
+static_assert(sizeof(VmInstruction) == 8, "one instruction is one 8-byte word");
+
+/// Flags of an operation: its a (b) is the accumulator, the value of the instruction executed
+/// just before; the slot then names slot 0, which the code never writes.
+inline constexpr std::uint8_t kVmAccA = 1, kVmAccB = 2;
 
 /// Frame slots of the inputs s0..s7, l0..l7 (slots 0..15).
 inline constexpr int kInputSlots = 2 * kInputsPerKind;
@@ -181,7 +194,7 @@ CompiledIndividual CompileWithFunctions(const TreeProgram& program, const Functi
 /// the step (LinearState's order).
 CompiledProgram CompileLinearProgram(const LinearProgram& program, bool memory);
 
-/// Readable listing of a chunk, one instruction a line ("r18 = Add r0 r17"), for debugging.
+/// Readable listing of a chunk, one instruction a line ("r18 = Add r0 acc"), for debugging.
 std::string Disassemble(const Chunk& chunk);
 
 }  // namespace kgp::gp

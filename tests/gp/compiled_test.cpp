@@ -253,6 +253,29 @@ TEST_CASE("repeated subexpressions are computed once, within and across the resu
   CHECK(CompileText("(m1 (Div s3 l4))\n(m2 (Div s3 l4))\n").InstructionCount() == 1);
 }
 
+TEST_CASE("a chain of operations passes each value to the next through the accumulator", "[gp][compiled]") {
+  const CompiledProgram chain = CompileText("(m1 (Add s0 (Mul s1 (Sub s2 s3))))\n(m2 0)\n");
+  const std::vector<VmInstruction>& code = chain.Code().code;
+  REQUIRE(code.size() == 3);
+  CHECK((code[0].argCount & (kVmAccA | kVmAccB)) == 0);
+  CHECK(code[1].argCount == kVmAccB);  // Mul s1 acc
+  CHECK(code[2].argCount == kVmAccB);  // Add s0 acc
+  CHECK(Disassemble(chain.Code()).find("acc") != std::string::npos);
+  // The deeper operand is emitted last, next to its user: the XOR first, then the Sub chain.
+  const CompiledProgram deep = CompileText("(m1 (Add (XOR s3 s4) (Mul (Sub s0 s1) s2)))\n(m2 0)\n");
+  REQUIRE(deep.InstructionCount() == 4);
+  CHECK(deep.Code().code[0].op == VmOp::kXor);
+  CHECK(deep.Code().code[3].argCount != 0);
+  // An IFLTE's operands in its second word, and both operands of x op x, can be the accumulator.
+  const std::vector<VmInstruction> ifLte = CompileText("(m1 (IFLTE s0 s1 s2 (Mul s3 s4)))\n(m2 0)\n").Code().code;
+  REQUIRE(ifLte.size() == 3);
+  CHECK(ifLte[2].op == VmOp::kOperands);
+  CHECK(ifLte[2].argCount == kVmAccB);
+  const std::vector<VmInstruction> square = CompileText("(m1 (Mul (Add s0 s1) (Add s1 s0)))\n(m2 0)\n").Code().code;
+  REQUIRE(square.size() == 2);
+  CHECK(square[1].argCount == (kVmAccA | kVmAccB));
+}
+
 TEST_CASE("constants fold, identities collapse and decided IFLTEs become one branch", "[gp][compiled]") {
   CHECK(CompileText("(m1 (Add 3 (Mul 4 5)))\n(m2 (Div 7 0))\n").InstructionCount() == 0);
   CHECK(CompileText("(m1 (IFLTE 1 2 s0 (Mul s1 s2)))\n(m2 (IFLTE 9 2 (Mul s1 s2) s3))\n").InstructionCount() == 0);
