@@ -222,8 +222,7 @@ bool World::PlanMotion() {
   Impl& w = *impl_;
   const double dt = StepSeconds();
   bool boxMoving = false;
-  for (const ObjectSlot& o : w.objects)
-    if (o.alive && o.def.type == ObjectType::kBox && w.physics->IsMoving(o.body)) boxMoving = true;
+  for (int box : w.grid.Boxes()) boxMoving = boxMoving || w.physics->IsMoving(w.objects[box].body);
   // A sliding box moves no faster than a robot pushed it: allow it a robot's full reach.
   const double boxReach = boxMoving ? w.gatherRadius - w.radius : 0;
   for (RobotId id : robotOrder_) {
@@ -330,14 +329,13 @@ void World::MovePhysics(std::vector<char>* touched) {
 // Copies the boxes' poses from Box2D into their definitions and shapes.
 void World::SyncBoxes() {
   Impl& w = *impl_;
-  for (std::size_t k = 0; k < w.objects.size(); ++k) {
+  for (int k : w.grid.Boxes()) {
     ObjectSlot& o = w.objects[k];
-    if (!o.alive || o.def.type != ObjectType::kBox) continue;
     Pose p = w.physics->GetPose(o.body);
     o.def.pos = p.pos;
     o.def.angle = base::WrapAngle(p.heading) * base::kRadToDeg;
     o.solid = MakeSolid(o.def);
-    o.solid.object = static_cast<int>(k);
+    o.solid.object = k;
   }
 }
 

@@ -210,12 +210,12 @@ void LightValues(const World::Impl& w, bool occlusion, const PlacedSensors& s, c
   for (int i = 0; i < kSensorCount; ++i) light[i] = light[i] < kLightBrightest ? kLightBrightest : light[i];
 }
 
-std::int32_t RoundToInt(double v) { return static_cast<std::int32_t>(std::floor(v + 0.5)); }
-
+// Rounds half up. For v >= 0 truncation equals floor(v + 0.5) exactly, without the libm call
+// that std::floor is on baseline x86-64.
 std::int32_t ClampReading(double v, double hi) {
   if (v < 0) v = 0;
   if (v > hi) v = hi;
-  return RoundToInt(v);
+  return static_cast<std::int32_t>(v + 0.5);
 }
 
 }  // namespace
