@@ -87,7 +87,7 @@ double DeepestOverlap(Vec2 arena, double radius, const std::vector<Solid>& solid
   double nearest = Min(Min(p.x, arena.x - p.x), Min(p.y, arena.y - p.y));
   for (const Solid& s : solids) {
     if (s.robot >= 0) continue;
-    nearest = Min(nearest, s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect));
+    nearest = Min(nearest, DistanceToSolid(p, s));
   }
   return Max(0.0, radius - nearest);
 }

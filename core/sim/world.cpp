@@ -345,14 +345,10 @@ void World::Observe(std::size_t slot, bool touched) {
   RobotSlot& s = w.robots[slot];
   std::vector<Solid>& solids = w.scratchSolids;
   GatherSolids(w, def_, s.state.pose.pos, w.gatherRadius, static_cast<int>(slot), true, &solids);
-  double toObjects = 0, toAnything = 0;
-  Clearances(s.state.pose.pos, w.radius, def_.size, solids, &toObjects, &toAnything);
-  s.clearance = Min(toObjects, w.gatherRadius - w.radius);
-  s.boxClearance = w.gatherRadius - w.radius;
-  for (const Solid& solid : solids)
-    if (solid.object >= 0 && w.objects[solid.object].def.type == ObjectType::kBox)
-      s.boxClearance = Min(s.boxClearance, DistanceToRect(s.state.pose.pos, solid.rect) - w.radius);
-  s.state.collided = touched || toAnything <= kTouchToleranceMm;
+  const DiscClearances c = Clearances(s.state.pose.pos, w.radius, def_.size, solids);
+  s.clearance = Min(c.toObjects, w.gatherRadius - w.radius);
+  s.boxClearance = Min(c.toBoxes, w.gatherRadius - w.radius);
+  s.state.collided = touched || c.toAnything <= kTouchToleranceMm;
   double ir[kSensorCount], light[kSensorCount];
   SenseRaw(w, def_, s.state.pose, static_cast<int>(slot), solids, ir, light);
   s.state.sensors = Quantize(ir, light, def_.noise, &s.irRng, &s.lightRng);
@@ -368,7 +364,7 @@ void World::FinishStep(const std::vector<char>& touched) {
 
 void World::Step() {
   Impl& w = *impl_;
-  const int substeps = Substeps(def_, 0, 1);
+  const int substeps = Substeps(def_, 0, kContactMoveMm);  // at speed 0: the world's own count
   const double h = StepSeconds() / substeps;
   ApplyMotorNoise();
   std::vector<Pose>& before = w.scratchPoses;
@@ -439,9 +435,7 @@ double World::ClearanceAt(RobotId id, Vec2 pos, double horizon) const {
   std::vector<Solid> solids;
   int self = FindRobot(id) ? static_cast<int>(id.index) : -1;
   GatherSolids(w, def_, pos, horizon + w.radius, self, true, &solids);
-  double toObjects = 0, toAnything = 0;
-  Clearances(pos, w.radius, def_.size, solids, &toObjects, &toAnything);
-  return Min(toAnything, horizon);
+  return Min(Clearances(pos, w.radius, def_.size, solids).toAnything, horizon);
 }
 
 std::uint64_t World::StateHash() const {

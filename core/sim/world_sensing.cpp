@@ -19,24 +19,6 @@ double SensorMountRadius() {
   return r;
 }
 
-// Distance along `dir` from `p` (inside the arena) to the nearest wall.
-double RayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
-  double t = kNoHit;
-  if (dir.x < 0) t = Min(t, p.x / -dir.x);
-  if (dir.x > 0) t = Min(t, (arena.x - p.x) / dir.x);
-  if (dir.y < 0) t = Min(t, p.y / -dir.y);
-  if (dir.y > 0) t = Min(t, (arena.y - p.y) / dir.y);
-  return t < 0 ? 0 : t;
-}
-
-double RaySolid(Vec2 p, Vec2 dir, const Solid& s, double maxT) {
-  return s.isCircle ? RayCircle(p, dir, s.circle, maxT) : RayRect(p, dir, s.rect, maxT);
-}
-
-double DistanceToSolid(Vec2 p, const Solid& s) {
-  return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
-}
-
 // A robot's sensors in the world frame, placed once per reading (one array per coordinate,
 // for the loops over all eight).
 struct PlacedSensors {
@@ -319,6 +301,7 @@ CellLists::Range StaticGrid::EmittersNear(Vec2 p) const {
 Solid MakeSolid(const ObjectDef& def) {
   Solid s;
   s.center = def.pos;
+  s.movable = def.type == ObjectType::kBox;
   if (def.type == ObjectType::kCork) {
     s.isCircle = true;
     s.circle = {def.pos, def.radius};
@@ -387,17 +370,37 @@ void GatherSolids(const World::Impl& w, const WorldDef& def, Vec2 center, double
   (void)def;
 }
 
-void Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& solids, double* toObjects,
-                double* toAnything) {
+double RayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
+  double t = kNoHit;
+  if (dir.x < 0) t = Min(t, p.x / -dir.x);
+  if (dir.x > 0) t = Min(t, (arena.x - p.x) / dir.x);
+  if (dir.y < 0) t = Min(t, p.y / -dir.y);
+  if (dir.y > 0) t = Min(t, (arena.y - p.y) / dir.y);
+  return t < 0 ? 0 : t;
+}
+
+double RaySolid(Vec2 p, Vec2 dir, const Solid& s, double maxT) {
+  return s.isCircle ? RayCircle(p, dir, s.circle, maxT) : RayRect(p, dir, s.rect, maxT);
+}
+
+double DistanceToSolid(Vec2 p, const Solid& s) {
+  return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
+}
+
+DiscClearances Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& solids) {
   double objects = Min(Min(p.x, arena.x - p.x), Min(p.y, arena.y - p.y));
-  double robots = kNoHit;
+  double boxes = kNoHit, robots = kNoHit;
   for (const Solid& s : solids) {
     double d = DistanceToSolid(p, s);
     if (s.robot >= 0) robots = Min(robots, d);
     else objects = Min(objects, d);
+    if (s.movable) boxes = Min(boxes, d);
   }
-  *toObjects = objects - radius;
-  *toAnything = Min(objects, robots) - radius;
+  DiscClearances c;
+  c.toObjects = objects - radius;
+  c.toBoxes = boxes - radius;
+  c.toAnything = Min(objects, robots) - radius;
+  return c;
 }
 
 void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int self,

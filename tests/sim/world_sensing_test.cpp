@@ -126,19 +126,6 @@ double ReferenceIrResponse(double gap) {
   return 0;
 }
 
-double ReferenceRayWalls(Vec2 p, Vec2 dir, Vec2 arena) {
-  double t = kNoHit;
-  if (dir.x < 0) t = Min(t, p.x / -dir.x);
-  if (dir.x > 0) t = Min(t, (arena.x - p.x) / dir.x);
-  if (dir.y < 0) t = Min(t, p.y / -dir.y);
-  if (dir.y > 0) t = Min(t, (arena.y - p.y) / dir.y);
-  return t < 0 ? 0 : t;
-}
-
-double ReferenceRay(Vec2 p, Vec2 dir, const Solid& s, double maxT) {
-  return s.isCircle ? RayCircle(p, dir, s.circle, maxT) : RayRect(p, dir, s.rect, maxT);
-}
-
 // Every solid of the world: its obstacles and every robot but `self`.
 std::vector<Solid> EverySolid(const World::Impl& w, int self) {
   std::vector<Solid> out;
@@ -166,8 +153,8 @@ int ReferenceSense(const World::Impl& w, const WorldDef& def, const Pose& pose, 
     for (const SensorRay& ray : g.rays[i]) {
       Vec2 dir = Rotate(rot, ray.dir);
       double maxT = (g.inset[i] + kIrReachMm) / ray.cosOffset;
-      double t = Min(ReferenceRayWalls(p, dir, def.size), maxT + 1);
-      for (const Solid& s : solids) t = Min(t, ReferenceRay(p, dir, s, maxT));
+      double t = Min(RayWalls(p, dir, def.size), maxT + 1);
+      for (const Solid& s : solids) t = Min(t, RaySolid(p, dir, s, maxT));
       if (t <= maxT) ir[i] += ray.weight * ReferenceIrResponse(t * ray.cosOffset - g.inset[i]);
     }
     light[i] = kLightDark;
@@ -184,7 +171,7 @@ int ReferenceSense(const World::Impl& w, const WorldDef& def, const Pose& pose, 
       if (def.lightOcclusion && dist > 0) {
         Vec2 dir = (1.0 / dist) * d;
         for (const Solid& s : gathered)
-          if (s.object != static_cast<int>(k) && ReferenceRay(p, dir, s, dist) < dist - 1e-6) blocked = true;
+          if (s.object != static_cast<int>(k) && RaySolid(p, dir, s, dist) < dist - 1e-6) blocked = true;
       }
       if (!blocked) light[i] -= drop;
       blockedCount += blocked;
@@ -202,8 +189,20 @@ std::vector<int> Names(const std::vector<Solid>& solids) {
   return out;
 }
 
-double DistanceTo(Vec2 p, const Solid& s) {
-  return s.isCircle ? DistanceToCircle(p, s.circle) : DistanceToRect(p, s.rect);
+// Calls visit(t, world, pose, p, solids) at `poses` random poses in each of `worlds` random
+// worlds, with the solids gathered around the robot there.
+template <class Visit>
+void ForEachGatheredPose(base::Rng& rng, int worlds, int poses, Visit&& visit) {
+  for (int world = 0; world < worlds; ++world) {
+    TestWorld t(RandomWorld(rng));
+    const World::Impl& w = t.impl;
+    for (int pose = 0; pose < poses; ++pose) {
+      Pose p = RandomPose(rng, t.def);
+      std::vector<Solid>& solids = w.scratchSolids;
+      GatherSolids(w, t.def, p.pos, w.gatherRadius, 0, true, &solids);
+      visit(t, world, pose, p, solids);
+    }
+  }
 }
 
 }  // namespace
@@ -213,26 +212,20 @@ double DistanceTo(Vec2 p, const Solid& s) {
 TEST_CASE("sensing reads exactly what casting every ray at every solid reads", "[sim][sensors]") {
   base::Rng rng = base::MakeRng(11, "tests.sensing.worlds");
   int lit = 0, seen = 0, blocked = 0;
-  for (int world = 0; world < 300; ++world) {
-    TestWorld t(RandomWorld(rng));
-    const World::Impl& w = t.impl;
-    for (int pose = 0; pose < 40; ++pose) {
-      Pose p = RandomPose(rng, t.def);
-      std::vector<Solid>& solids = w.scratchSolids;
-      GatherSolids(w, t.def, p.pos, w.gatherRadius, 0, true, &solids);
-      double ir[kSensorCount], light[kSensorCount], refIr[kSensorCount], refLight[kSensorCount];
-      SenseRaw(w, t.def, p, 0, solids, ir, light);
-      blocked += ReferenceSense(w, t.def, p, 0, solids, refIr, refLight);
-      for (int i = 0; i < kSensorCount; ++i) {
-        INFO("world " << world << " pose " << pose << " (" << p.pos.x << ", " << p.pos.y << ", " << p.heading
-                      << ") sensor " << i);
-        REQUIRE(ir[i] == refIr[i]);
-        REQUIRE(light[i] == refLight[i]);
-        seen += ir[i] > 0;
-        lit += light[i] < kLightDark;
-      }
+  ForEachGatheredPose(rng, 300, 40, [&](const TestWorld& t, int world, int pose, const Pose& p,
+                                        const std::vector<Solid>& solids) {
+    double ir[kSensorCount], light[kSensorCount], refIr[kSensorCount], refLight[kSensorCount];
+    SenseRaw(t.impl, t.def, p, 0, solids, ir, light);
+    blocked += ReferenceSense(t.impl, t.def, p, 0, solids, refIr, refLight);
+    for (int i = 0; i < kSensorCount; ++i) {
+      INFO("world " << world << " pose " << pose << " (" << p.pos.x << ", " << p.pos.y << ", " << p.heading
+                    << ") sensor " << i);
+      REQUIRE(ir[i] == refIr[i]);
+      REQUIRE(light[i] == refLight[i]);
+      seen += ir[i] > 0;
+      lit += light[i] < kLightDark;
     }
-  }
+  });
   // The poses do exercise the sensors (not only empty readings).
   CHECK(seen > 40000);
   CHECK(lit > 20000);
@@ -272,7 +265,7 @@ TEST_CASE("gathering lists every solid within reach, boxes and robots exactly", 
       REQUIRE(std::adjacent_find(got.begin(), got.end()) == got.end());  // each once
       for (const Solid& s : EverySolid(w, 0)) {
         bool listed = std::binary_search(got.begin(), got.end(), s.robot >= 0 ? -1 - s.robot : s.object);
-        bool near = DistanceTo(p.pos, s) < radius;
+        bool near = DistanceToSolid(p.pos, s) < radius;
         bool moves = s.robot >= 0 || w.objects[static_cast<std::size_t>(s.object)].def.type == ObjectType::kBox;
         if (near) REQUIRE(listed);
         if (moves) REQUIRE(listed == near);
@@ -287,24 +280,16 @@ TEST_CASE("gathering lists every solid within reach, boxes and robots exactly", 
 TEST_CASE("golden hash of raw sensor values in random worlds", "[sim][sensors][golden]") {
   base::Rng rng = base::MakeRng(13, "tests.sensing.golden");
   base::Hasher h;
-  for (int world = 0; world < 200; ++world) {
-    TestWorld t(RandomWorld(rng));
-    const World::Impl& w = t.impl;
-    for (int pose = 0; pose < 40; ++pose) {
-      Pose p = RandomPose(rng, t.def);
-      std::vector<Solid>& solids = w.scratchSolids;
-      GatherSolids(w, t.def, p.pos, w.gatherRadius, 0, true, &solids);
-      double toObjects = 0, toAnything = 0;
-      Clearances(p.pos, w.radius, t.def.size, solids, &toObjects, &toAnything);
-      double ir[kSensorCount], light[kSensorCount];
-      SenseRaw(w, t.def, p, 0, solids, ir, light);
-      h.Add(toObjects);
-      h.Add(toAnything);
-      for (int i = 0; i < kSensorCount; ++i) {
-        h.Add(ir[i]);
-        h.Add(light[i]);
-      }
+  ForEachGatheredPose(rng, 200, 40, [&](const TestWorld& t, int, int, const Pose& p, const std::vector<Solid>& solids) {
+    const DiscClearances c = Clearances(p.pos, t.impl.radius, t.def.size, solids);
+    double ir[kSensorCount], light[kSensorCount];
+    SenseRaw(t.impl, t.def, p, 0, solids, ir, light);
+    h.Add(c.toObjects);
+    h.Add(c.toAnything);
+    for (int i = 0; i < kSensorCount; ++i) {
+      h.Add(ir[i]);
+      h.Add(light[i]);
     }
-  }
+  });
   CHECK(h.HexDigest() == "d670f1e4dddffcbc");
 }

@@ -22,6 +22,7 @@ struct Solid {
   double boundRadius = 0;    ///< radius of a circle enclosing the shape
   int object = -1;  ///< object slot, or -1 for a robot
   int robot = -1;   ///< robot slot, or -1 for an object
+  bool movable = false;  ///< a box, which Box2D moves
 };
 
 /// How a robot moves in one step: by the free-space integration (nothing within reach), with
@@ -155,10 +156,20 @@ SensorGeometry MakeSensorGeometry(const KheperaDef& k);
 /// unless `withRobots` is false) to `out`; skips robot slot `self`.
 void GatherSolids(const World::Impl& w, const WorldDef& def, Vec2 center, double radius, int self,
                   bool withRobots, std::vector<Solid>* out);
-/// Distances from a disc of `radius` at `p` to the walls and objects among `solids`, and to
-/// anything including robots (negative = overlap).
-void Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& solids, double* toObjects,
-                double* toAnything);
+/// Distances (mm, negative = overlap) from a disc to what lies around it.
+struct DiscClearances {
+  double toObjects = kNoHit;   ///< to the walls and the objects
+  double toBoxes = kNoHit;     ///< to the movable boxes (kNoHit if none)
+  double toAnything = kNoHit;  ///< to the walls, objects and robots
+};
+/// The clearances of a disc of `radius` at `p` among `solids` in the arena.
+DiscClearances Clearances(Vec2 p, double radius, Vec2 arena, const std::vector<Solid>& solids);
+/// Distance from p to the solid's boundary (negative inside a circle, 0 inside a rectangle).
+double DistanceToSolid(Vec2 p, const Solid& s);
+/// Distance along the unit `dir` from `p` (inside the arena) to the nearest wall.
+double RayWalls(Vec2 p, Vec2 dir, Vec2 arena);
+/// Distance along the unit `dir` from `p` to the solid, kNoHit if missed or beyond maxT.
+double RaySolid(Vec2 p, Vec2 dir, const Solid& s, double maxT);
 /// Noise-free IR and light values of a robot at `pose`, given the solids around it, as reals.
 void SenseRaw(const World::Impl& w, const WorldDef& def, const Pose& pose, int self,
               const std::vector<Solid>& solids, double ir[kSensorCount], double light[kSensorCount]);
