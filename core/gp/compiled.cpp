@@ -393,67 +393,60 @@ std::int32_t CallBody(const VmInstruction& ins, const Chunk& caller, std::int32_
   return frame[body.results[0]];
 }
 
-// x where mask is all ones, y where it is zero: a select the compiler cannot turn into a branch.
-inline std::int32_t Pick(std::uint32_t mask, std::int32_t x, std::int32_t y) {
-  return static_cast<std::int32_t>((static_cast<std::uint32_t>(x) & mask) | (static_cast<std::uint32_t>(y) & ~mask));
-}
-
-// a op b for the eight shared operators (ApplyBinary's semantics): all eight computed, one
-// picked by a tree of selects on the opcode's bits. ApplyBinary picks by indexing an array,
-// which the compiler builds in memory: a store and a load on the accumulator's chain.
-inline std::int32_t SelectBinary(VmOp op, std::int32_t a, std::int32_t b) {
-  const auto code = static_cast<std::uint32_t>(op);
-  const std::uint32_t bit0 = 0u - (code & 1u), bit1 = 0u - (code >> 1 & 1u), bit2 = 0u - (code >> 2 & 1u);
-  const std::int32_t addSub = Pick(bit0, WrapSub(a, b), WrapAdd(a, b));
-  const std::int32_t mulShl = Pick(bit0, ShiftLeft(a, b), WrapMul(a, b));
-  const std::int32_t shrXor = Pick(bit0, a ^ b, ShiftRight(a, b));
-  const std::int32_t orAnd = Pick(bit0, a & b, a | b);
-  return Pick(bit2, Pick(bit1, orAnd, shrXor), Pick(bit1, mulShl, addSub));
-}
-static_assert(static_cast<int>(VmOp::kSub) == 1 && static_cast<int>(VmOp::kMul) == 2 &&
-                  static_cast<int>(VmOp::kShr) == 4 && static_cast<int>(VmOp::kAnd) == 7,
-              "ORDER VMOP: SelectBinary decodes the opcode's bits");
-
-// An operand: its slot, or the accumulator when `flag` is set (a select, not a branch: which
-// operands are flagged is as varied as the code).
+// An operand: its slot, or the accumulator when `flag` is set.
 inline std::int32_t Operand(const std::int32_t* fp, std::uint16_t slot, std::uint8_t flags, std::uint8_t flag,
                             std::int32_t acc) {
   const std::int32_t value = fp[slot];
   return (flags & flag) != 0 ? acc : value;
 }
 
-// The dispatch loop. The eight shared operators, nine instructions in ten, are computed without
-// a branch on the opcode (SelectBinary): measured on evolved populations this beats a switch
-// case per operator, whose indirect jump the varied code keeps mispredicting (docs/gp-methods.md,
-// "Program engine"). acc holds the last result; it is stored to its slot too, for later users.
+// The case label of an instruction: its opcode and its two accumulator flags. A two-operand
+// operation has a case for each way of reading its operands, so the accumulator is read without
+// a select; IFLTE's c and d and a call's arguments are read through Operand.
+constexpr unsigned DispatchKey(VmOp op, unsigned accFlags) { return 4u * static_cast<unsigned>(op) + accFlags; }
+
+// The four cases of a two-operand operation: x and y from the frame or the accumulator.
+#define KGP_VM_BINARY(OP, EXPR)                                     \
+  case DispatchKey(OP, 0): x = fp[ins.a], y = fp[ins.b]; acc = EXPR; break; \
+  case DispatchKey(OP, kVmAccA): x = acc, y = fp[ins.b]; acc = EXPR; break; \
+  case DispatchKey(OP, kVmAccB): x = fp[ins.a], y = acc; acc = EXPR; break; \
+  case DispatchKey(OP, kVmAccA | kVmAccB): x = y = acc; acc = EXPR; break;
+
+// The dispatch loop: one switch over opcode and flags. On-line evaluation runs one program for
+// many consecutive steps, so the indirect jump learns its sequence of cases; measured end to end
+// this beats computing the operators without a branch (docs/gp-methods.md, "Program engine").
+// acc holds the last result; it is stored to its slot too, for later users.
 void Execute(const Chunk& chunk, std::int32_t* fp, const ProgramInputs& in, const CompiledFunctions& functions) {
-  std::int32_t acc = 0;
+  std::int32_t acc = 0, x = 0, y = 0;
   const VmInstruction* end = chunk.code.data() + chunk.code.size();
   for (const VmInstruction* ip = chunk.code.data(); ip != end; ++ip) {
     const VmInstruction ins = *ip;
-    auto a = [&] { return Operand(fp, ins.a, ins.argCount, kVmAccA, acc); };
-    auto b = [&] { return Operand(fp, ins.b, ins.argCount, kVmAccB, acc); };
-    if (ins.op <= VmOp::kAnd) {
-      acc = SelectBinary(ins.op, a(), b());
-      fp[ins.dst] = acc;
-      continue;
-    }
-    switch (ins.op) {  // ORDER VMOP
-      case VmOp::kAdd: case VmOp::kSub: case VmOp::kMul: case VmOp::kShl: case VmOp::kShr:
-      case VmOp::kXor: case VmOp::kOr: case VmOp::kAnd: break;  // above
-      case VmOp::kDiv: acc = ProtectedDiv(a(), b()); break;
-      case VmOp::kIfLte:
-        acc = IfLte(a(), b(), Operand(fp, ip[1].a, ip[1].argCount, kVmAccA, acc),
-                    Operand(fp, ip[1].b, ip[1].argCount, kVmAccB, acc));
-        ++ip;
+    switch (DispatchKey(ins.op, ins.argCount & (kVmAccA | kVmAccB))) {  // ORDER VMOP
+      KGP_VM_BINARY(VmOp::kAdd, WrapAdd(x, y))
+      KGP_VM_BINARY(VmOp::kSub, WrapSub(x, y))
+      KGP_VM_BINARY(VmOp::kMul, WrapMul(x, y))
+      KGP_VM_BINARY(VmOp::kShl, ShiftLeft(x, y))
+      KGP_VM_BINARY(VmOp::kShr, ShiftRight(x, y))
+      KGP_VM_BINARY(VmOp::kXor, x ^ y)
+      KGP_VM_BINARY(VmOp::kOr, x | y)
+      KGP_VM_BINARY(VmOp::kAnd, x & y)
+      KGP_VM_BINARY(VmOp::kDiv, ProtectedDiv(x, y))
+      default:
+        if (ins.op == VmOp::kIfLte) {
+          acc = IfLte(Operand(fp, ins.a, ins.argCount, kVmAccA, acc), Operand(fp, ins.b, ins.argCount, kVmAccB, acc),
+                      Operand(fp, ip[1].a, ip[1].argCount, kVmAccA, acc),
+                      Operand(fp, ip[1].b, ip[1].argCount, kVmAccB, acc));
+          ++ip;  // the kOperands word
+        } else {
+          KGP_ASSERT(ins.op == VmOp::kCall);  // a call's argCount is its count, not flags
+          acc = CallBody(ins, chunk, fp, in, functions);
+        }
         break;
-      case VmOp::kOperands: break;  // consumed by kIfLte
-      case VmOp::kCall: acc = CallBody(ins, chunk, fp, in, functions); break;
-      case VmOp::kCount: break;
     }
     fp[ins.dst] = acc;
   }
 }
+#undef KGP_VM_BINARY
 
 // What a body reduces to, for its callers: a body without code returns an input, a parameter
 // or a constant.

@@ -37,8 +37,8 @@
 // post-order walk of the DAG from the results in which each operation's highest operand (the
 // longest chain) comes last, directly before its user.
 //
-// The VM is a switch over a compact instruction array: no computed goto, so it builds with
-// Emscripten too. Run never allocates; the caller owns a VmStack of at least StackSize() slots.
+// The VM is a switch on opcode and accumulator flags together over a compact instruction
+// array: no computed goto, so it builds with Emscripten too. Run never allocates; the caller owns a VmStack of at least StackSize() slots.
 // The genome stays the individual: sizes and complexities are measured on it, never on the code.
 #ifndef KGP_GP_COMPILED_H
 #define KGP_GP_COMPILED_H

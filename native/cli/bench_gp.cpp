@@ -61,23 +61,24 @@ std::vector<gp::ProgramInputs> BenchInputs() {
   return inputs;
 }
 
-// Nanoseconds per control step of one individual, over the whole population `passes` times:
-// with the compiled code (Run) or the reference interpreter (RunReference).
-double NsPerStep(gp::Method& m, bool compiled, int passes) {
+// Nanoseconds per control step of one individual, as evolution runs it: each individual of the
+// population in turn for `steps` consecutive steps on varied inputs, with the compiled code (Run)
+// or the reference interpreter (RunReference).
+double NsPerStep(gp::Method& m, bool compiled, int steps) {
   static const std::vector<gp::ProgramInputs> inputs = BenchInputs();
   std::int64_t checksum = 0;
   for (int i = 0; i < m.PopulationSize(); ++i) checksum += m.Run(i, inputs[0]).m1;  // compiles what changed
   double start = WallSeconds();
-  for (int p = 0; p < passes; ++p) {
-    for (int i = 0; i < m.PopulationSize(); ++i) {
-      const gp::ProgramInputs& in = inputs[static_cast<std::size_t>((p + i) & 63)];
+  for (int i = 0; i < m.PopulationSize(); ++i) {
+    for (int step = 0; step < steps; ++step) {
+      const gp::ProgramInputs& in = inputs[static_cast<std::size_t>((step + i) & 63)];
       gp::ProgramOutputs out = compiled ? m.Run(i, in) : m.RunReference(i, in);
       checksum += out.m1 ^ out.m2;
     }
   }
   double seconds = WallSeconds() - start;
   if (checksum == 42) std::printf(" ");  // keeps the loop from being optimised away
-  return seconds * 1e9 / (static_cast<double>(passes) * m.PopulationSize());
+  return seconds * 1e9 / (static_cast<double>(steps) * m.PopulationSize());
 }
 
 // Mean evaluational complexity (node evaluations per step of the reference interpreter).
@@ -91,6 +92,7 @@ double MeanEc(const gp::Method& m) {
 
 int BenchGp(int repeats) {
   constexpr int kGenerations = 20;
+  constexpr int kStepsPerEvaluation = 200;  // the paper's evaluation length
   std::printf("evolution on obstacle avoidance (population 100, %d generations, %d runs each):\n", kGenerations,
               repeats);
   std::vector<std::unique_ptr<exp::Run>> evolved;
@@ -112,8 +114,8 @@ int BenchGp(int repeats) {
     gp::Method& m = evolved[k]->Method();
     std::vector<double> reference, compiled;
     for (int r = 0; r < repeats; ++r) {
-      reference.push_back(NsPerStep(m, false, 2000));
-      compiled.push_back(NsPerStep(m, true, 2000));
+      reference.push_back(NsPerStep(m, false, kStepsPerEvaluation));
+      compiled.push_back(NsPerStep(m, true, kStepsPerEvaluation));
     }
     const double ec = MeanEc(m);
     const double ref = *std::min_element(reference.begin(), reference.end());
@@ -121,7 +123,8 @@ int BenchGp(int repeats) {
     std::printf("  %-8s %8.1f %11.1f (%5.2f/node) %11.1f (%5.2f/node) %7.2fx\n", m.Name().c_str(), ec, ref, ref / ec,
                 fast, fast / ec, ref / fast);
   }
-  std::printf("  (EC: node evaluations per step of the reference interpreter, the population mean)\n");
+  std::printf("  (each individual for %d consecutive steps, as in an evaluation; EC: node evaluations\n"
+              "   per step of the reference interpreter, the population mean)\n", kStepsPerEvaluation);
   return kExitOk;
 }
 
