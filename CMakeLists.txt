@@ -25,11 +25,30 @@ if(KGP_ENABLE_ASSERTS)
   add_compile_definitions(KGP_ENABLE_ASSERTS)
 endif()
 
-if(EMSCRIPTEN)
-  # Catch2 reports failures by throwing, so the test build enables exceptions in every object
-  # and at link time. The core itself never throws or catches.
-  add_compile_options(-fexceptions)
-  add_link_options(-fexceptions)
+# Catch2 reports failures by throwing. With Emscripten exceptions cost at run time (every call
+# that may throw through a frame with cleanups goes through JavaScript), so only the test
+# binaries enable them (kgp_enable_exceptions in tests/); the core, kgp and the web app, which
+# never throw or catch, are built without. Natively they are on everywhere, at no cost.
+function(kgp_enable_exceptions target)
+  if(EMSCRIPTEN)
+    target_compile_options(${target} PRIVATE -fexceptions)
+    target_link_options(${target} PRIVATE -fexceptions)
+  endif()
+endfunction()
+
+# Link-time optimisation in native Release builds: the sensor models, the VM and the fitness
+# language's small functions inline across files (docs/batch.md, "Speed"). Not for the
+# sanitizer builds of the fuzz targets, nor with Emscripten (Debian's ships no LTO system
+# libraries, and LTO of our own objects alone made the WebAssembly kgp slower).
+option(KGP_LTO "Link-time optimisation in native Release builds" ON)
+if(KGP_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT KGP_BUILD_FUZZERS AND NOT EMSCRIPTEN)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT kgp_ipo_supported OUTPUT kgp_ipo_error LANGUAGES C CXX)
+  if(kgp_ipo_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "Link-time optimisation unavailable: ${kgp_ipo_error}")
+  endif()
 endif()
 
 include(cmake/Dependencies.cmake)

@@ -56,20 +56,28 @@ constexpr std::array<double, 18> kInvFactorial = [] {
   return t;
 }();
 
-// Taylor kernels on |r| <= pi/4; truncation error below 1e-16 relative.
+// Taylor kernels on |r| <= pi/4; truncation error below 1e-16 relative. Horner's scheme over
+// the coefficients below, signs included, written out so that every compiler folds them.
+constexpr double kSinHorner[] = {kInvFactorial[15], -kInvFactorial[13], kInvFactorial[11], -kInvFactorial[9],
+                                 kInvFactorial[7],  -kInvFactorial[5],  kInvFactorial[3]};
+constexpr double kCosHorner[] = {kInvFactorial[16], -kInvFactorial[14], kInvFactorial[12], -kInvFactorial[10],
+                                 kInvFactorial[8],  -kInvFactorial[6],  kInvFactorial[4],  -kInvFactorial[2]};
+
 double SinKernel(double r) {
-  double r2 = r * r;
-  double p = kInvFactorial[15];
+  const double r2 = r * r;
   // sin r = r - r^3 (1/3! - r^2/5! + r^4/7! - ...)
-  for (int n = 13; n >= 3; n -= 2) p = p * r2 + (((n - 3) / 2) % 2 ? -kInvFactorial[n] : kInvFactorial[n]);
+  const double* c = kSinHorner;
+  double p = ((((c[0] * r2 + c[1]) * r2 + c[2]) * r2 + c[3]) * r2 + c[4]) * r2 + c[5];
+  p = p * r2 + c[6];
   return r - r * r2 * p;
 }
 
 double CosKernel(double r) {
-  double r2 = r * r;
-  double p = kInvFactorial[16];
+  const double r2 = r * r;
   // cos r = 1 + r^2 (-1/2! + r^2/4! - r^4/6! + ...)
-  for (int n = 14; n >= 2; n -= 2) p = p * r2 + ((n / 2) % 2 ? -kInvFactorial[n] : kInvFactorial[n]);
+  const double* c = kCosHorner;
+  double p = ((((c[0] * r2 + c[1]) * r2 + c[2]) * r2 + c[3]) * r2 + c[4]) * r2 + c[5];
+  p = (p * r2 + c[6]) * r2 + c[7];
   return 1.0 + r2 * p;
 }
 
