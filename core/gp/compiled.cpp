@@ -405,7 +405,10 @@ inline std::int32_t Operand(const std::int32_t* fp, std::uint16_t slot, std::uin
 // a select; IFLTE's c and d and a call's arguments are read through Operand.
 constexpr unsigned DispatchKey(VmOp op, unsigned accFlags) { return 4u * static_cast<unsigned>(op) + accFlags; }
 
-// The four cases of a two-operand operation: x and y from the frame or the accumulator.
+// The four cases of a two-operand operation: x and y from the frame or the accumulator. The
+// operators are named one by one (ORDER BINARY, the semantics of gp/primitives.h): Fold, which
+// picks from ApplyBinary's array of all eight, made the baseline workload 10 % slower here even
+// with a constant opcode.
 #define KGP_VM_BINARY(OP, EXPR)                                     \
   case DispatchKey(OP, 0): x = fp[ins.a], y = fp[ins.b]; acc = EXPR; break; \
   case DispatchKey(OP, kVmAccA): x = acc, y = fp[ins.b]; acc = EXPR; break; \

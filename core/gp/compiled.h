@@ -38,7 +38,8 @@
 // longest chain) comes last, directly before its user.
 //
 // The VM is a switch on opcode and accumulator flags together over a compact instruction
-// array: no computed goto, so it builds with Emscripten too. Run never allocates; the caller owns a VmStack of at least StackSize() slots.
+// array: no computed goto, so it builds with Emscripten too. Run never allocates; the caller
+// owns a VmStack of at least StackSize() slots.
 // The genome stays the individual: sizes and complexities are measured on it, never on the code.
 #ifndef KGP_GP_COMPILED_H
 #define KGP_GP_COMPILED_H
