@@ -3,22 +3,26 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "backends/imgui_impl_glfw.h"
-#include "backends/imgui_impl_opengl3.h"
 #include "imgui.h"
+#include "shell/gl_renderer.h"
 
-#ifdef __EMSCRIPTEN__
-#include <GLES3/gl3.h>
-#else
-#include <GL/gl.h>
-#endif
 #include <GLFW/glfw3.h>
 
 namespace kgp::shell {
+
+namespace {
+
+std::unique_ptr<GlRenderer> gRenderer;  // the one window's renderer, from OpenWindow to CloseWindow
+constexpr float kBackground[4] = {0.11f, 0.12f, 0.14f, 1};
+
+}  // namespace
 
 bool ReadTextFile(const std::string& path, std::string* text, std::string* error) {
   errno = 0;
@@ -45,16 +49,40 @@ bool WriteTextFile(const std::string& path, const std::string& text, std::string
   return ok;
 }
 
-std::vector<viewer::Preset> LoadPresets(const std::string& folder) {
+namespace {
+
+// The names of the files of `folder` that end in `suffix`, sorted.
+std::vector<std::string> FilesEndingIn(const std::string& folder, const std::string& suffix) {
   std::vector<std::string> names;
   if (DIR* dir = opendir(folder.c_str())) {
     while (dirent* e = readdir(dir)) {
       std::string name = e->d_name;
-      if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) names.push_back(name);
+      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        names.push_back(name);
     }
     closedir(dir);
   }
   std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+std::vector<viewer::LessonFiles> LoadLessons(const std::string& folder) {
+  std::vector<viewer::LessonFiles> lessons;
+  for (const std::string& card : FilesEndingIn(folder, ".md")) {
+    viewer::LessonFiles f;
+    std::string error;
+    f.cardFile = folder + "/" + card;
+    f.experimentFile = f.cardFile.substr(0, f.cardFile.size() - 3) + ".json";
+    if (ReadTextFile(f.cardFile, &f.cardText, &error) && ReadTextFile(f.experimentFile, &f.experimentText, &error))
+      lessons.push_back(std::move(f));
+  }
+  return lessons;
+}
+
+std::vector<viewer::Preset> LoadPresets(const std::string& folder) {
+  const std::vector<std::string> names = FilesEndingIn(folder, ".json");
   std::vector<viewer::Preset> presets;
   for (const std::string& name : names) {
     viewer::Preset p;
@@ -68,10 +96,7 @@ std::vector<viewer::Preset> LoadPresets(const std::string& folder) {
 GLFWwindow* OpenWindow(const char* title, int width, int height) {
   if (!glfwInit()) return nullptr;
 #ifdef __EMSCRIPTEN__
-  const char* glsl = "#version 300 es";
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
-#else
-  const char* glsl = "#version 130";
 #endif
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
@@ -84,15 +109,23 @@ GLFWwindow* OpenWindow(const char* title, int width, int height) {
   ImGui::GetIO().IniFilename = nullptr;  // the layout follows the window; nothing is written
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init(glsl);
+  gRenderer = std::make_unique<GlRenderer>();
+  std::string error;
+  if (!gRenderer->Init(&error)) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    CloseWindow(window);
+    return nullptr;
+  }
   return window;
 }
 
-void SetUiScale(float scale) {
+void SetUiScale(float scale, float textScale) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
   ImFontConfig font;
-  font.SizePixels = 13.0f * std::max(1, static_cast<int>(scale + 0.5f));  // the pixel font scales by whole steps
+  // The pixel font is sharpest at whole multiples of 13 px: the device's scale goes by whole
+  // steps; a larger text size is the user's choice, slightly soft.
+  font.SizePixels = std::round(13.0f * static_cast<float>(std::max(1, static_cast<int>(scale + 0.5f))) * textScale);
   io.Fonts->AddFontDefault(&font);
   ImGuiStyle style;
   ImGui::StyleColorsDark(&style);
@@ -100,13 +133,11 @@ void SetUiScale(float scale) {
   style.FrameRounding = 3;
   style.ScaleAllSizes(font.SizePixels / 13.0f);
   ImGui::GetStyle() = style;
-  ImGui_ImplOpenGL3_DestroyFontsTexture();
-  ImGui_ImplOpenGL3_CreateFontsTexture();
+  gRenderer->RebuildFontTexture();
 }
 
 void BeginFrame() {
   glfwPollEvents();
-  ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
 }
@@ -115,10 +146,7 @@ void RenderFrame(GLFWwindow* window) {
   ImGui::Render();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window, &w, &h);
-  glViewport(0, 0, w, h);
-  glClearColor(0.11f, 0.12f, 0.14f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  gRenderer->Render(*ImGui::GetDrawData(), w, h, kBackground);
 }
 
 void EndFrame(GLFWwindow* window, bool draw) {
@@ -131,7 +159,7 @@ void EndFrame(GLFWwindow* window, bool draw) {
 }
 
 void CloseWindow(GLFWwindow* window) {
-  ImGui_ImplOpenGL3_Shutdown();
+  gRenderer.reset();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window);

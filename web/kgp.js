@@ -98,6 +98,8 @@
     const box = document.getElementById('share');
     document.getElementById('share-link').value = link;
     document.getElementById('share-warn').hidden = link.length <= LONG_LINK;
+    document.getElementById('share-hint').hidden = true;
+    document.getElementById('share-copy').textContent = 'Copy link';
     document.getElementById('share-file').onclick = () => download('experiment.json', experimentJson);
     box.style.display = 'block';
     document.getElementById('share-link').select();
@@ -106,13 +108,58 @@
     document.getElementById('share').style.display = 'none';
     canvas.focus();
   };
-  document.getElementById('share-copy').onclick = () => {
+  // Copy link: "Copied" on the button for a while, or, where the page may not copy, the link
+  // left selected with a hint to copy it by hand.
+  const COPIED_MS = 2000;
+  let copiedTimer = 0;
+  document.getElementById('share-copy').onclick = async () => {
     const input = document.getElementById('share-link');
-    copyText(input.value);
+    const button = document.getElementById('share-copy');
+    const hint = document.getElementById('share-hint');
+    const copied = await copyText(input.value, input);
+    clearTimeout(copiedTimer);
+    hint.hidden = copied;
+    if (!copied) {
+      input.focus();
+      input.select();
+      return;
+    }
+    button.textContent = 'Copied';
+    copiedTimer = setTimeout(() => { button.textContent = 'Copy link'; }, COPIED_MS);
   };
 
-  function copyText(text) {
-    if (navigator.clipboard && window.isSecureContext) navigator.clipboard.writeText(text).catch(() => {});
+  // Puts `text` on the clipboard; resolves to whether that worked. The Clipboard API needs a
+  // secure context (https, localhost); elsewhere (a plain-http server) the older way is to
+  // select the text in a field — `field` if given, else a hidden one — and execCommand('copy').
+  async function copyText(text, field) {
+    if (navigator.clipboard && window.isSecureContext) {
+      try {
+        await navigator.clipboard.writeText(text);
+        return true;
+      } catch (e) { /* not allowed here (no focus, a policy): try the older way */ }
+    }
+    return copyBySelection(text, field);
+  }
+  function copyBySelection(text, field) {
+    const input = field || document.createElement('textarea');
+    const focused = document.activeElement;
+    if (!field) {
+      input.value = text;
+      input.setAttribute('readonly', '');
+      input.style.cssText = 'position: fixed; left: -9999px; top: 0; opacity: 0';
+      document.body.appendChild(input);
+    }
+    input.focus();
+    input.select();
+    let copied = false;
+    try {
+      copied = document.execCommand('copy');
+    } catch (e) { /* refused */ }
+    if (!field) {
+      input.remove();
+      if (focused && focused.focus) focused.focus();
+    }
+    return copied;
   }
 
   // --- Files: the Open... button's upload, or a file dropped onto the page ------------------
@@ -165,12 +212,14 @@
         showShare(link, experimentJson);
       });
     },
-    copy: copyText,
+    copy: (text) => { copyText(text); },
   };
 
   // A link that does not open, or whose experiment does not load, says why in the app (the
   // viewer's own message for the latter); the default experiment stays.
   async function openFromHash() {
+    const lesson = /^#lesson=(.*)$/.exec(window.location.hash);
+    if (lesson) return openLessonLink(decodeURIComponent(lesson[1]));
     const link = await shareLink.decode(window.location.hash);
     if (!link.ok) {
       if (link.code !== 'none') notify(`This share link does not open:\n${link.message[0].toUpperCase()}${link.message.slice(1)}.`, true);
@@ -179,6 +228,22 @@
     const result = api.loadExperiment(link.text);
     if (result.ok && result.warnings.length) console.warn('shared experiment:', result.warnings.join('; '));
   }
+
+  // A lesson link (#lesson=ID) opens that lesson; an unknown one says which lessons there are.
+  function openLessonLink(id) {
+    if (api.openLesson(id)) return;
+    notify(`This link names no lesson "${id}". The lessons are: ${api.lessons().join(', ')}.`, true);
+  }
+  // The address follows the lesson open (a share link's address stays until another lesson opens).
+  function followLesson(state) {
+    if (!state.lesson) return;
+    const hash = `#lesson=${encodeURIComponent(state.lesson)}`;
+    const current = window.location.hash;
+    if (current !== hash && (current === '' || current.startsWith('#lesson=') || state.lesson !== shownLesson))
+      history.replaceState(null, '', hash);
+    shownLesson = state.lesson;
+  }
+  let shownLesson = null;
 
   // --- High-DPI sizing ------------------------------------------------------------------------
   // GLFW works in canvas (device) pixels; the CSS keeps the canvas at the window's size.
@@ -196,6 +261,14 @@
     watchDpr();
   }
 
+  // --- Waking the frame loop ----------------------------------------------------------------
+  // The viewer skips its frames while nothing changes (web/main.cpp): any input on the page
+  // wakes it. Registered first, so that no listener below can stop an event before it is seen.
+  const WAKING_EVENTS = ['mousemove', 'mousedown', 'mouseup', 'mouseout', 'wheel', 'keydown', 'keyup', 'keypress',
+                         'touchstart', 'touchmove', 'touchend', 'touchcancel', 'paste', 'focus', 'blur', 'resize'];
+  const wake = () => { if (runtimeReady) call('kgp_wake'); };
+  for (const type of WAKING_EVENTS) window.addEventListener(type, wake, { capture: true, passive: true });
+
   // --- Input workarounds (registered before GLFW's listeners, so they run first) --------------
   // Keys typed into the page's own fields stay there (GLFW would swallow Backspace and Tab).
   const forPage = (e) => e.target !== canvas && e.target !== document.body && /^(INPUT|TEXTAREA|BUTTON|SELECT)$/.test(e.target.tagName);
@@ -212,6 +285,31 @@
     e.stopImmediatePropagation();
     if (runtimeReady) call('kgp_wheel', null, ['number', 'number'], [notches(e.deltaX, e.deltaMode), notches(e.deltaY, e.deltaMode)]);
   }, { capture: true, passive: false });
+  // A press reaches the viewer where it happened: ImGui 1.86 reads the cursor once a frame, so
+  // a move that came after a press but before the next frame would move the press too (a drag
+  // would start a step late, a quick click would land beside its button). Until a frame has
+  // seen the press, later moves and releases wait, then go to GLFW in their order.
+  let pressFrame = -1;  // kgp_frames_run when the press came, -1 when none waits
+  const waiting = [];
+  let replaying = false;
+  function releaseWaiting() {
+    if (call('kgp_frames_run', 'number') === pressFrame) return requestAnimationFrame(releaseWaiting);
+    pressFrame = -1;
+    replaying = true;
+    for (const e of waiting.splice(0)) canvas.dispatchEvent(e);
+    replaying = false;
+  }
+  window.addEventListener('mousedown', (e) => {
+    if (e.target !== canvas || !runtimeReady || replaying || pressFrame >= 0) return;
+    pressFrame = call('kgp_frames_run', 'number');
+    requestAnimationFrame(releaseWaiting);
+  }, true);
+  for (const type of ['mousemove', 'mouseup'])
+    window.addEventListener(type, (e) => {
+      if (e.target !== canvas || pressFrame < 0 || replaying) return;
+      e.stopImmediatePropagation();
+      waiting.push(new MouseEvent(type, e));
+    }, true);
   // Touch: GLFW does not move its cursor for touches, so replay them as mouse events.
   function replayTouch(e, mouseType) {
     const t = e.changedTouches[0];
@@ -237,6 +335,7 @@
   setInterval(() => {
     if (!runtimeReady) return;
     const s = api.state();
+    followLesson(s);
     const best = Number.isFinite(s.bestFitness) ? s.bestFitness.toPrecision(5) : '—';
     const entropy = Number.isFinite(s.entropy) ? s.entropy.toFixed(2) : '—';
     const text = `${s.experiment} (${s.method}): generation ${s.generation}, best fitness ${best}, entropy ${entropy}, ${s.running ? 'running' : 'paused'}`;
@@ -264,6 +363,20 @@
     compare: (on = true) => call('kgp_set_compare', null, ['number'], [on ? 1 : 0]),
     compareState: () => json('kgp_compare_state'),
     watchBest: () => call('kgp_watch_best'),
+    continueRun: () => call('kgp_continue'),
+    // The Experiment panel's pending edits: editDraft(patch) merges an object of experiment/1
+    // keys (true if it was one); applyDraft() restarts with them (true if they load).
+    editDraft: (patch) => callWithText('kgp_edit_draft', 'number', [typeof patch === 'string' ? patch : JSON.stringify(patch)]) === 1,
+    applyDraft: () => call('kgp_apply_draft', 'number') === 1,
+    discardDraft: () => call('kgp_discard_draft'),
+    compareCsv: () => call('kgp_compare_csv', 'string'),
+    // The text size (1, 1.25, 1.5 or 2: the viewer's text size control).
+    setTextScale: (scale) => call('kgp_set_text_scale', null, ['number'], [scale]),
+    // Opens a lesson by id (true if it opened); lessons() lists the ids in menu order.
+    openLesson: (id) => callWithText('kgp_open_lesson', 'number', [String(id)]) === 1,
+    lessons: () => json('kgp_lessons'),
+    // Frames the viewer has drawn onto the canvas since it started (none while it idles).
+    framesDrawn: () => call('kgp_frames_drawn', 'number'),
     setFitness: (source) => jsonWithText('kgp_set_fitness', [source]),
     runGenerations: (n) => new Promise((resolve) => {
       call('kgp_run_generations', null, ['number'], [n]);

@@ -270,6 +270,20 @@ Behaviour ClassifyLight(const BehaviourMetrics& m, const BehaviourThresholds& t)
 
 }  // namespace
 
+const char* BehaviourTypeWords(TaskKind task, int type) {
+  static const char* const kWords[kTaskKindCount][3] = {
+      {"", "", ""},
+      {"blind: drives without using its sensors", "reactive: uses its sensors, but crudely (bounces, dithers)",
+       "purposeful: avoids obstacles and explores"},
+      {"blind: no wall to follow (wanders, circles or bounces)", "reactive: follows walls, unevenly",
+       "purposeful: follows walls without touching them"},
+      {"blind: does not use its light sensors", "reactive: avoids light unevenly, or circles",
+       "purposeful: finds the dark and travels in it"},
+  };  // ORDER: TaskKind
+  if (type < 1 || type > 3) return "";
+  return kWords[static_cast<int>(task)][type - 1];
+}
+
 Behaviour ClassifyBehaviour(TaskKind task, const BehaviourMetrics& m, const BehaviourThresholds& t) {
   switch (task) {
     case TaskKind::kObstacle: return ClassifyObstacle(m, t);

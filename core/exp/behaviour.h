@@ -108,6 +108,10 @@ struct Behaviour {
   std::string reason;  ///< the deciding rule in words, e.g. "blind: ignores IR"
 };
 
+/// A behaviour type in a few plain words for `task`, e.g. "purposeful: avoids obstacles and
+/// explores" for Type 3 of obstacle avoidance; "" for type 0 or TaskKind::kNone.
+const char* BehaviourTypeWords(TaskKind task, int type);
+
 /// Classifies measured metrics for a task (rules in docs/behaviour.md).
 Behaviour ClassifyBehaviour(TaskKind task, const BehaviourMetrics& m, const BehaviourThresholds& t = {});
 

@@ -273,6 +273,21 @@ bool Evolution::RunSteps(int maxSteps, Stats* finished, int* stepsTaken) {
   return true;
 }
 
+EvolutionMoment Evolution::Moment() const {
+  const Pending& p = pending_;
+  EvolutionMoment m;
+  m.tournament = p.tournament;
+  m.tournaments = TournamentsPerGeneration();
+  m.contestants = params_.tournament;
+  m.steps = params_.stepsPerEval;
+  if (p.contestants.empty() || p.contestant >= p.contestants.size()) return m;
+  m.contestant = static_cast<int>(p.contestant);
+  m.individual = p.contestants[p.contestant].index;
+  m.step = p.step;
+  m.fitnessSoFar = p.step > 0 ? p.stepSum / p.step : 0;
+  return m;
+}
+
 Stats Evolution::RunGeneration() {
   Stats stats;
   while (!RunSteps(1 << 30, &stats)) {

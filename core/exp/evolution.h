@@ -41,6 +41,17 @@ struct EvolutionParams {
   bool elitism = false;
 };
 
+/// Where the on-line loop is, for displays: the tournament under way, the contestant driving
+/// and how far its evaluation has got. Between tournaments (and before the first step of a
+/// generation) contestant and step are 0 and individual is -1.
+struct EvolutionMoment {
+  int tournament = 0, tournaments = 0;  ///< tournaments finished in this generation, per generation
+  int contestant = 0, contestants = 0;  ///< the one driving (0-based) of the tournament's
+  int individual = -1;                  ///< its index in the population
+  int step = 0, steps = 0;              ///< its control steps done, of steps_per_eval
+  double fitnessSoFar = 0;              ///< the mean of its step fitness so far (0 before a step)
+};
+
 /// A tournament contestant and the fitness of its evaluation.
 struct Contestant {
   int index;
@@ -94,6 +105,8 @@ class Evolution {
   int TournamentsPerGeneration() const { return params_.population / 2; }
   /// Generations completed so far.
   int Generation() const { return generation_; }
+  /// Where the loop is now (read-only; displays only).
+  EvolutionMoment Moment() const;
 
   /// Standardised fitness of individual i: the fitness script's mean over the standard cases.
   double StandardizedFitness(int index);

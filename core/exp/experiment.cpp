@@ -121,7 +121,7 @@ void ReadEvolution(const Json& j, const std::string& path, ExperimentDef* def, D
   r.Int("tournament", &e.tournament, 4, 100000);
   r.Int("steps_per_eval", &e.stepsPerEval, 1, 100000);
   r.Int("motor_divisor", &e.motorDivisor, 1, 1 << 30);
-  r.Int("generations", &def->generations, 1, 10000000);
+  r.Int("generations", &def->generations, 1, kMaxGenerations);
   r.Int("snapshot_every", &def->snapshotEvery, 0, 10000000);
   r.Int("classify_every", &def->classifyEvery, 0, 10000000);
   r.Choice("others", &def->others, {"braitenberg", "still"});

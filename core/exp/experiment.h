@@ -42,6 +42,9 @@ struct TaskDef {
   TaskKind behaviour = TaskKind::kNone;    ///< which behaviour types apply (docs/behaviour.md)
 };
 
+/// The most generations an experiment may ask for.
+inline constexpr int kMaxGenerations = 10000000;
+
 struct ExperimentDef {
   std::string name;
   sim::WorldDef world;

@@ -16,7 +16,7 @@ using detail::kNaN;
 namespace {
 
 // Bounds the report accepts (experiment/1 and batch/1 check their own, tighter ones).
-constexpr int kMaxGenerations = 100000000;
+constexpr int kMaxReportGenerations = 100000000;
 constexpr int kMaxSeeds = 100000;
 
 struct Field {
@@ -220,8 +220,8 @@ bool ParseRunInfo(std::string_view experimentJson, RunInfo* out, base::Diagnosti
   const base::Json* seed = At(doc, {"seed"});
   if (!seed || !seed->is_number_unsigned()) return Fail({"seed"}, "expected a non-negative integer", errors);
   info.seed = seed->get<std::uint64_t>();
-  if (!ReadInteger(doc, {"evolution", "generations"}, true, 1, kMaxGenerations, &info.generations, errors) ||
-      !ReadInteger(doc, {"evolution", "classify_every"}, false, 0, kMaxGenerations, &info.classifyEvery, errors))
+  if (!ReadInteger(doc, {"evolution", "generations"}, true, 1, kMaxReportGenerations, &info.generations, errors) ||
+      !ReadInteger(doc, {"evolution", "classify_every"}, false, 0, kMaxReportGenerations, &info.classifyEvery, errors))
     return false;
   info.regime = RegimeOf(doc);
   *out = std::move(info);

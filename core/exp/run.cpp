@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/base/assert.h"
 #include "core/gp/registry.h"
 
 namespace kgp::exp {
@@ -73,6 +74,11 @@ bool Run::RunSteps(int maxSteps, int* stepsTaken) {
 
 double Run::GenerationProgress() const {
   return static_cast<double>(evolution_->TournamentsDone()) / evolution_->TournamentsPerGeneration();
+}
+
+void Run::ExtendGenerations(int more) {
+  KGP_ASSERT(more > 0);
+  def_.generations = static_cast<int>(std::min<long long>(kMaxGenerations, static_cast<long long>(def_.generations) + more));
 }
 
 bool Run::SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics) {

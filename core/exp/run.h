@@ -57,6 +57,12 @@ class Run {
   /// errors the old script stays in force and false is returned with the diagnostics.
   bool SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics);
   bool Finished() const { return Generation() >= def_.generations; }
+  /// Raises the experiment's generations by `more` (> 0, up to kMaxGenerations), so that a
+  /// finished run goes on; the generations run stay exactly as they were (a run does not
+  /// depend on its length).
+  void ExtendGenerations(int more);
+  /// Where the on-line loop is now (Evolution::Moment).
+  EvolutionMoment Moment() const { return evolution_->Moment(); }
   int Generation() const { return evolution_->Generation(); }
 
   const ExperimentDef& Experiment() const { return def_; }

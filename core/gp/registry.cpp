@@ -45,17 +45,20 @@ const std::vector<MethodInfo>& Methods() {
   // behavioural performance.
   static const std::vector<MethodInfo> kMethods = {
       {"tree", "tree GP", "Koza-style tree GP: two result trees, subtree crossover.", "#3b6fb6",
-       CreateMethodOf<TreeMethod>, DefaultParamsJson<TreeParams>, TreeSpecs, {kAverage, kAverage, kAverage}},
+       CreateMethodOf<TreeMethod>, DefaultParamsJson<TreeParams>, TreeSpecs, {kAverage, kAverage, kAverage},
+       "Tree GP"},
       {"linear", "linear GP", "Linear-genome GP: register programs, two-point crossover, bit-wise mutation.",
        "#e8871e", CreateMethodOf<LinearMethod>, DefaultParamsJson<LinearParams>, LinearSpecs,
-       {kExcellent, kExcellent, kPoor}},
+       {kExcellent, kExcellent, kPoor}, "Linear GP"},
       {"adf", "ADF HGP", "Trees with automatically defined functions: function-defining and result branches.",
-       "#2f9e44", CreateMethodOf<AdfMethod>, DefaultParamsJson<AdfParams>, AdfSpecs, {kPoor, kAverage, kAverage}},
+       "#2f9e44", CreateMethodOf<AdfMethod>, DefaultParamsJson<AdfParams>, AdfSpecs, {kPoor, kAverage, kAverage},
+       "Automatically defined functions (ADF)"},
       {"ma", "MA HGP", "Module acquisition: subtrees compressed into modules the individual owns.", "#9c5fb5",
-       CreateMethodOf<MaMethod>, DefaultParamsJson<MaParams>, MaSpecs, {kAverage, kPoor, kAverage}},
+       CreateMethodOf<MaMethod>, DefaultParamsJson<MaParams>, MaSpecs, {kAverage, kPoor, kAverage},
+       "Module acquisition (MA)"},
       {"arl", "ARL HGP", "Adaptive representation through learning: a shared function set grown from building blocks.",
        "#d6333b", CreateMethodOf<ArlMethod>, DefaultParamsJson<ArlParams>, ArlSpecs,
-       {kExcellent, kExcellent, kExcellent}},
+       {kExcellent, kExcellent, kExcellent}, "Adaptive representation through learning (ARL)"},
   };
   return kMethods;
 }

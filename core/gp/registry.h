@@ -41,6 +41,7 @@ struct MethodInfo {
   std::vector<ParamSpec> (*parameters)();  ///< every parameter key: kind, range, meaning (in table order), from
                                            ///< the parameter tables (no method is built)
   Rating paper[kCriterionCount];           ///< the paper's Table 3.3 row, by Criterion
+  const char* plainName;  ///< "Automatically defined functions (ADF)": the viewer's menus and lessons
 };
 
 /// Every method, in the paper's order (tree, linear, adf, ma, arl).

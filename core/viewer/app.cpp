@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string_view>
 
 #include "core/base/det_math.h"
 #include "core/base/json.h"
 #include "core/base/utf8.h"
+#include "core/gp/registry.h"
 #include "core/viewer/detail/app_impl.h"
 #include "core/viewer/detail/panels.h"
 #include "imgui.h"
@@ -33,6 +35,14 @@ constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
 }  // namespace
 
+Speed SpeedNamed(const std::string& name) {
+  const char* const names[] = {"x1", "x10", "x100", "x1000", "turbo"};
+  static_assert(sizeof names / sizeof names[0] == kSpeedCount, "ORDER: Speed");
+  for (int i = 0; i < kSpeedCount; ++i)
+    if (name == names[i]) return static_cast<Speed>(i);
+  return Speed::kTimes10;
+}
+
 bool CheckText(std::string_view text, base::Diagnostics* errors) {
   int line = 0, column = 0;
   if (text.size() > kMaxOpenBytes) {
@@ -53,12 +63,74 @@ bool CheckText(std::string_view text, base::Diagnostics* errors) {
 App::App(Host host) : impl_(std::make_unique<Impl>()), main_(std::make_unique<Session>()) {
   impl_->host = std::move(host);
   if (!impl_->host.now) impl_->host.now = [] { return ImGui::GetTime(); };
+  ReadPresetLabels();
+  const std::string refused = ReadLessons();
+  if (!impl_->lessons.empty() && OpenLesson(impl_->lessons.front().id)) {
+    if (!refused.empty()) Notify(refused, true);
+    return;
+  }
   for (const Preset& p : impl_->host.presets)
     if (p.file.find("obstacle_tree") != std::string::npos && LoadPreset("obstacle_tree")) return;
   if (!impl_->host.presets.empty()) LoadPreset(impl_->host.presets.front().file);
 }
 
 App::~App() = default;
+
+// Each preset's experiment name (its file name if it has none).
+void App::ReadPresetLabels() {
+  for (const Preset& p : impl_->host.presets) {
+    base::Json j;
+    base::Diagnostics ignored;
+    std::string name;
+    if (CheckText(p.text, &ignored) && base::ParseJson(p.text, &j, &ignored) && j.is_object() && j.contains("name") &&
+        j["name"].is_string())
+      name = j["name"].get<std::string>();
+    impl_->presetLabels.push_back(name.empty() ? exp::FileName(p.file) : name);
+  }
+}
+
+// Parses the lessons' cards; a card that does not parse leaves its lesson out of the menu and
+// is named in the returned message ("" when all parse).
+std::string App::ReadLessons() {
+  std::string refused;
+  for (std::size_t i = 0; i < impl_->host.lessons.size(); ++i) {
+    const LessonFiles& f = impl_->host.lessons[i];
+    LessonEntry e{LessonId(f.cardFile), {}, i};
+    base::Diagnostics ds;
+    if (CheckText(f.cardText, &ds) && ParseLessonCard(f.cardText, &e.card, &ds)) {
+      impl_->lessons.push_back(std::move(e));
+      continue;
+    }
+    refused += (refused.empty() ? "A lesson card did not load:" : "") + std::string("\n") +
+               base::FormatDiagnostic(exp::FileName(f.cardFile), ds.front());
+  }
+  return refused;
+}
+
+bool App::OpenLesson(const std::string& id) {
+  Impl& m = *impl_;
+  for (std::size_t i = 0; i < m.lessons.size(); ++i) {
+    const LessonEntry& e = m.lessons[i];
+    if (e.id != id) continue;
+    const LessonFiles& f = m.host.lessons[e.files];
+    if (m.compare) SetCompare(false);
+    base::Diagnostics ds;
+    if (!LoadExperimentText(f.experimentText, f.experimentFile, &ds)) return false;
+    m.lesson = static_cast<int>(i);
+    speed_ = SpeedNamed(e.card.speed);
+    if (e.card.compare) SetCompare(true);
+    m.showFitness = e.card.showFitness;
+    Notify("");  // the Lesson window says which lesson this is
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::string> App::LessonIds() const {
+  std::vector<std::string> ids;
+  for (const LessonEntry& e : impl_->lessons) ids.push_back(e.id);
+  return ids;
+}
 
 bool App::LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors) {
   base::Diagnostics ds;
@@ -75,6 +147,8 @@ bool App::LoadCheckedExperiment(const std::string& text, const std::string& file
   errors->insert(errors->end(), ds.begin(), ds.end());  // warnings (unknown keys)
   impl_->loadDiagnostics = ds;
   impl_->presetFile = file;
+  impl_->lesson = -1;  // OpenLesson sets it again
+  impl_->loadedGenerations = def.generations;
   running_ = false;
   goal_ = -1;
   AfterLoad();
@@ -161,7 +235,8 @@ bool App::Reset() {
   impl_->view.ResetView();  // the whole arena again
   goal_ = -1;
   if (impl_->compare) StartCompare(*this, *impl_);
-  Notify("Reset to generation 0");
+  Notify(DraftPending() ? "Reset to generation 0 (the Experiment panel's edits are not applied: Apply and restart uses them)"
+                        : "Reset to generation 0");
   return true;
 }
 
@@ -171,12 +246,21 @@ bool App::AtGenerationLimit() const {
 }
 
 void App::NotifyGenerationLimit() {
-  Notify("Reached the experiment's " + std::to_string(main_->Run().Experiment().generations) +
-         " generations: raise evolution.generations to go on");
+  Notify("Reached the experiment's " + std::to_string(Driven().front()->Run().Experiment().generations) +
+         " generations: Continue goes on");
 }
 
 void App::Play() {
   if (AtGenerationLimit()) return NotifyGenerationLimit();
+  running_ = true;
+}
+
+void App::Continue() {
+  if (!AtGenerationLimit()) return Play();
+  const int more = std::max(1, impl_->loadedGenerations);
+  for (Session* s : Driven()) s->ExtendGenerations(more);
+  if (impl_->compare) main_->ExtendGenerations(more);
+  Notify("Going on for " + std::to_string(more) + " more generations");
   running_ = true;
 }
 
@@ -202,6 +286,10 @@ void App::RunGenerations(int count) {
   if (count <= 0) return;
   if (goal_ < 0) speedBeforeGoal_ = speed_;
   goal_ = LeadGeneration() + count;
+  for (Session* s : Driven()) {  // past the limit, the limit goes along ("generation 110 of 110")
+    const int beyond = goal_ - s->Run().Experiment().generations;
+    if (beyond > 0) s->ExtendGenerations(beyond);
+  }
 }
 
 // The generation the controls count in: the slowest driven run's.
@@ -221,6 +309,16 @@ void App::SetCompare(bool on) {
 }
 
 bool App::Comparing() const { return impl_->compare; }
+
+std::string App::CompareCsv() const {
+  const std::string header = exp::StatsCsvHeader();
+  std::string csv = "method," + header;
+  for (const auto& c : impl_->compareRuns) {
+    const exp::Run& run = c->session.Run();
+    for (const exp::Stats& s : run.History()) csv += run.Experiment().method + "," + exp::StatsCsvRow(s);
+  }
+  return csv;
+}
 
 std::string App::CompareStateJson() const {
   base::Json runs = base::Json::array();
@@ -261,6 +359,45 @@ bool App::ApplyFitness(const std::string& source, base::Diagnostics* diagnostics
   return true;
 }
 
+float App::TextScale() const { return impl_->textScale; }
+
+void App::SetTextScale(float scale) { impl_->textScale = std::clamp(scale, kTextScales[0], kTextScales[std::size(kTextScales) - 1]); }
+
+bool App::EditDraft(const std::string& patch) {
+  base::Json j;
+  base::Diagnostics ds;
+  if (!CheckText(patch, &ds) || !base::ParseJson(patch, &j, &ds) || !j.is_object()) return false;
+  Impl& m = *impl_;
+  if (j.contains("method") && j["method"].is_object() && j["method"].contains("name")) {
+    const gp::MethodInfo* info = j["method"]["name"].is_string() ? gp::FindMethod(j["method"]["name"].get<std::string>()) : nullptr;
+    if (info && info->name != m.draft["method"].value("name", std::string())) {
+      m.draft["method"] = info->defaults();
+      m.draft["method"]["name"] = info->name;
+    }
+  }
+  m.draft.merge_patch(j);
+  m.draftDirty = true;
+  return true;
+}
+
+bool App::DraftPending() const {
+  return impl_->draftDirty && impl_->draft != exp::ResolvedExperimentJson(main_->Document());
+}
+
+bool App::ApplyDraft() {
+  Impl& m = *impl_;
+  const int lesson = m.lesson;
+  base::Diagnostics ds;
+  if (!LoadExperimentText(base::DumpJson(m.draft), m.presetFile, &ds)) return false;  // a refusal says why
+  m.lesson = lesson;
+  return true;
+}
+
+void App::DiscardDraft() {
+  impl_->draft = exp::ResolvedExperimentJson(main_->Document());
+  impl_->draftDirty = false;
+}
+
 void App::Notify(const std::string& message, bool error) {
   std::size_t keep = std::min(message.size(), kMaxMessageBytes);
   while (keep > 0 && keep < message.size() && (static_cast<unsigned char>(message[keep]) & 0xC0) == 0x80) --keep;
@@ -293,6 +430,8 @@ AppState App::State() const {
   s.running = running_ || goal_ >= 0;
   s.method = run.Experiment().method;
   s.experiment = run.Experiment().name;
+  if (impl_->lesson >= 0) s.lesson = impl_->lessons[static_cast<std::size_t>(impl_->lesson)].id;
+  s.pending = DraftPending();
   s.fps = impl_->fps;
   s.stepsPerSecond = impl_->stepsPerSecond;
   s.message = impl_->status;
@@ -314,9 +453,10 @@ std::string App::StateJson() const {
   }
   base::Json j = {{"generation", s.generation}, {"bestFitness", s.bestFitness}, {"avgFitness", s.avgFitness},
                   {"entropy", s.entropy},       {"running", s.running},         {"method", s.method},
-                  {"experiment", s.experiment}, {"fps", s.fps},                 {"stepsPerSecond", s.stepsPerSecond},
+                  {"experiment", s.experiment}, {"lesson", s.lesson}, {"pending", s.pending}, {"fps", s.fps},                 {"stepsPerSecond", s.stepsPerSecond},
                   {"message", {{"text", s.message}, {"error", s.messageError}}},
                   {"robots", robots},           {"objects", objects}};
+  j["layout"] = {{"narrow", impl_->narrow}, {"textScale", impl_->textScale}};
   const ImVec4 view = impl_->view.ScreenRect();
   j["view"] = {{"x", view.x}, {"y", view.y}, {"width", view.z}, {"height", view.w}, {"zoom", impl_->view.ZoomFactor()}};
   return base::DumpJson(j);  // replaces bytes that are not UTF-8 (file names, messages)
@@ -333,16 +473,18 @@ void App::Frame() {
   HandleShortcuts();
   Layout();
   Evolve(dt);
-  DrawControls(*this, m);
-  DrawExperimentPanel(*this, m);
-  DrawFitnessEditor(*this, m);
-  if (m.compare) DrawCompare(*this, m);
-  else DrawWorldWindow(*this, m);
-  DrawPlots(*this, m);
-  DrawProgram(*this, m);
-  DrawInspector(*this, m);
+  if (m.narrow) DrawNarrowViews(*this, m);
+  const auto shown = [&](NarrowView v) { return !m.narrow || m.narrowView == v; };
+  if (shown(NarrowView::kLesson)) DrawLesson(*this, m);
+  if (shown(NarrowView::kExperiment)) DrawExperimentPanel(*this, m);
+  if (shown(NarrowView::kWorld)) m.compare ? DrawCompare(*this, m) : DrawWorldWindow(*this, m);
+  if (shown(NarrowView::kPlots)) DrawPlots(*this, m);
+  if (shown(NarrowView::kProgram)) DrawProgram(*this, m);
+  if (!m.narrow) DrawInspector(*this, m);
+  if (!m.narrow || m.narrowView == NarrowView::kExperiment) DrawLargeFitnessEditor(*this, m);
   if (m.watch) DrawWatch(*this, m, dt);
   if (m.results && m.resultsOpen) DrawResultsWindow(m);
+  DrawLeaveCompare(*this, m);
   DrawMessage(m);
   m.applyLayout = false;
 }
@@ -370,6 +512,8 @@ void App::ScheduleFrame(double now, double dt) {
 }
 
 bool App::WantsRender() const { return impl_->renderDue; }
+
+bool App::Animating() const { return Running() || impl_->watch != nullptr; }
 
 // Space: play/pause, '.': one step, 'r': reset — unless a text field has the keyboard.
 void App::HandleShortcuts() {
@@ -440,24 +584,26 @@ void App::AdvanceAll(long long wanted, double budgetSeconds) {
   }
 }
 
-// Windows are placed for the display size, and again whenever it changes.
+// Windows are placed for the display size and the text size, and again whenever either
+// changes: three columns, or on a narrow display (a phone, a tablet upright, large text) one
+// window at a time below a row of view buttons.
 void App::Layout() {
   Impl& m = *impl_;
   ImGuiIO& io = ImGui::GetIO();
-  const float w = io.DisplaySize.x, h = io.DisplaySize.y;
-  if (w == m.layoutW && h == m.layoutH) return;
-  m.layoutW = w;
-  m.layoutH = h;
-  const float em = ImGui::GetFontSize(), gap = em * 0.3f;
+  const float w = io.DisplaySize.x, h = io.DisplaySize.y, em = ImGui::GetFontSize();
+  if (w == m.layoutW && h == m.layoutH && em == m.layoutEm) return;
+  m.layoutW = w, m.layoutH = h, m.layoutEm = em;
+  m.applyLayout = true;
+  m.narrow = w < em * kNarrowEms;
+  if (m.narrow) return LayoutNarrow();
+  const float gap = em * 0.3f;
   const float left = std::max(em * 22, w * 0.24f), right = std::max(em * 24, w * 0.28f);
   const float mid = std::max(em * 10, w - left - right - 4 * gap);
   auto place = [&](const char* name, float x, float y, float ww, float hh) { m.layout[name] = ImVec4(x, y, ww, hh); };
-  m.applyLayout = true;
-  const float controlsH = em * 22.5f, fitnessH = h * 0.26f;
-  place("Controls", gap, gap, left, controlsH);
-  place("Experiment", gap, 2 * gap + controlsH, left, h - controlsH - fitnessH - 4 * gap);
-  place("Fitness function", gap, h - fitnessH - gap, left, fitnessH);
-  const float inspectorH = em * 12;
+  const float lessonH = std::max(em * 24, h * 0.64f);
+  place("Lesson", gap, gap, left, lessonH);
+  place("Experiment", gap, 2 * gap + lessonH, left, std::max(em * 8, h - lessonH - 3 * gap));
+  const float inspectorH = em * 8.5f;
   place("World", 2 * gap + left, gap, mid, h - inspectorH - 3 * gap);
   place("Compare", 2 * gap + left, gap, mid, h - inspectorH - 3 * gap);
   place("Inspector", 2 * gap + left, h - inspectorH - gap, mid, inspectorH);
@@ -466,6 +612,18 @@ void App::Layout() {
   place("Program", 3 * gap + left + mid, h - programH - gap, right, programH);
   place("Watch the best", 2 * gap + left + mid * 0.45f, gap + em * 3, mid * 0.5f, mid * 0.5f);
   place("Results", 2 * gap + left, gap, mid + right + gap, h - 2 * gap);
+  place("Fitness function", 2 * gap + left, gap + em * 2, mid, h * 0.7f);
+}
+
+void App::LayoutNarrow() {
+  Impl& m = *impl_;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float w = io.DisplaySize.x, h = io.DisplaySize.y;
+  const float top = NarrowViewsHeight();
+  const ImVec4 below(0, top, w, std::max(1.0f, h - top));
+  for (const char* name : {"Lesson", "Experiment", "World", "Compare", "Plots", "Program", "Results", "Fitness function"})
+    m.layout[name] = below;
+  m.layout["Watch the best"] = ImVec4(0, top + h * 0.3f, w, std::max(1.0f, h * 0.7f - top));
 }
 
 }  // namespace kgp::viewer

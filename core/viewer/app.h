@@ -28,9 +28,17 @@ struct Preset {
   std::string text;  ///< its contents
 };
 
+/// One built-in lesson's two files: its card (assets/lessons/NN-id.md, viewer/lesson.h) and
+/// its experiment (NN-id.json), with their paths as the FileReader resolves them.
+struct LessonFiles {
+  std::string cardFile, cardText;
+  std::string experimentFile, experimentText;
+};
+
 /// What the shell provides. Every callback may be empty (the feature is then not offered).
 struct Host {
   std::vector<Preset> presets;
+  std::vector<LessonFiles> lessons;  ///< in menu order; the first opens at start ("Start here")
   exp::FileReader readFile;  ///< resolves the worlds and scripts experiments name
   /// Offers `contents` as a file download / save (name is a suggestion, e.g. "stats.csv").
   std::function<void(const std::string& name, const std::string& contents)> saveFile;
@@ -47,9 +55,15 @@ struct Host {
 /// refused before it is parsed.
 inline constexpr std::size_t kMaxOpenBytes = std::size_t{16} << 20;
 
+/// The text sizes offered (ORDER: kTextScaleNames in panels.cpp).
+inline constexpr float kTextScales[] = {1, 1.25f, 1.5f, 2};
+
 /// Speed settings (ORDER: kSpeedNames in app.cpp).
 enum class Speed { kRealTime, kTimes10, kTimes100, kTimes1000, kTurbo, kCount };
 inline constexpr int kSpeedCount = static_cast<int>(Speed::kCount);
+
+/// The speed a lesson card names ("x1", "x10", "x100", "x1000", "turbo"); x10 for any other.
+Speed SpeedNamed(const std::string& name);
 
 /// The numbers the HTML mirror and the test API report.
 struct AppState {
@@ -57,6 +71,8 @@ struct AppState {
   double bestFitness = 0, avgFitness = 0, entropy = 0;
   bool running = false;
   std::string method, experiment;
+  std::string lesson;  ///< the id of the lesson open ("" when the experiment is not a lesson's)
+  bool pending = false;  ///< the Experiment panel holds edits not applied yet
   double fps = 0;
   double stepsPerSecond = 0;  ///< control steps of evolution per wall-clock second, recently
   std::string message;        ///< the status line (App::Notify); an error also shows over the world
@@ -74,6 +90,12 @@ class App {
   bool LoadExperimentText(const std::string& text, const std::string& file, base::Diagnostics* errors);
   /// Loads the preset whose file name contains `name` (e.g. "obstacle_tree"); false if none.
   bool LoadPreset(const std::string& name);
+  /// Opens the lesson `id` (LessonId of its files): its experiment, its speed and mode, its
+  /// card in the Lesson window. False (nothing changed) if there is no such lesson or its
+  /// experiment does not load.
+  bool OpenLesson(const std::string& id);
+  /// The ids of the lessons, in menu order.
+  std::vector<std::string> LessonIds() const;
   /// Opens a file by its content: a stats.csv or a report's summary.json in the Results
   /// window (the run goes on untouched), anything else as an experiment (LoadExperimentText).
   /// A leading UTF-8 byte order mark is skipped; binary or non-UTF-8 text and text longer than
@@ -90,17 +112,26 @@ class App {
   /// renders a few times a second so that evolution gets the frame (input is still handled
   /// every frame).
   bool WantsRender() const;
+  /// Whether the screen changes without input: evolution running, "watch the best" driving.
+  /// A shell may skip frames while this is false and no input or API call has arrived (the
+  /// page then idles instead of redrawing the same picture).
+  bool Animating() const;
 
   // --- Controls (buttons, shortcuts and the shell's test API call these) --------------------
   /// Starts the run, unless it has reached its experiment's generations: then it says so and
   /// stays paused (RunGenerations goes on past the limit).
   void Play();
   void Pause() { running_ = false, goal_ = -1; }
+  /// At the generation limit: lets every driven run go on for as many generations again as
+  /// the experiment had when it was loaded, and plays.
+  void Continue();
   bool Reset();
   /// Advances the paused run by `steps` control steps at once.
   void Step(int steps);
   /// Evolves at turbo speed until `count` more generations have finished, then pauses.
   void RunGenerations(int count);
+  /// Every run the controls drive has reached its experiment's generations.
+  bool AtGenerationLimit() const;
   /// True while a RunGenerations goal is pending.
   bool Busy() const { return goal_ >= 0; }
   void SetSpeed(Speed speed) { speed_ = speed; }
@@ -112,12 +143,31 @@ class App {
   bool Comparing() const;
   /// Compare mode's runs as JSON: [{method, generation, bestFitness, statsCsv}, ...].
   std::string CompareStateJson() const;
+  /// Compare mode's statistics in one CSV: a method column, then stats.csv's columns (one row
+  /// per method and generation; each method's rows are the bytes its own stats.csv holds).
+  std::string CompareCsv() const;
   /// Opens "watch the best" with the current champion (after the first generation).
   void WatchBest();
   /// Replaces the fitness script of the running evolution (and of compare mode's runs). A
   /// script that does not compile (or is not UTF-8 text) is left in the editor with its
   /// diagnostics, and the script in force stays.
   bool ApplyFitness(const std::string& source, base::Diagnostics* diagnostics);
+
+  /// The text size the user chose (1 = 100 %; projectors want more). The shell rebuilds its
+  /// fonts at this scale before the next frame; the layout follows.
+  float TextScale() const;
+  void SetTextScale(float scale);
+
+  // --- The Experiment panel's draft: edits that apply when the run restarts ----------------
+  /// Merges `patch` (JSON text: an object with experiment/1 keys, e.g. {"method": {"name":
+  /// "linear"}}; a "method" with a new name takes that method's defaults) into the draft; false
+  /// if it is not a JSON object.
+  bool EditDraft(const std::string& patch);
+  /// True while the draft differs from the experiment in force.
+  bool DraftPending() const;
+  /// Restarts with the draft (the lesson, if one is open, stays open); false if it does not load.
+  bool ApplyDraft();
+  void DiscardDraft();
 
   AppState State() const;
   /// State() as the JSON the web test API returns: {generation, bestFitness, avgFitness,
@@ -139,6 +189,8 @@ class App {
   struct Impl;  // detail/app_impl.h
 
  private:
+  void ReadPresetLabels();
+  std::string ReadLessons();
   void AfterLoad();
   /// LoadExperimentText for text that CheckText has passed.
   bool LoadCheckedExperiment(const std::string& text, const std::string& file, base::Diagnostics* errors);
@@ -149,8 +201,6 @@ class App {
   bool RefuseExperiment(const std::string& file, const base::Diagnostics& ds, base::Diagnostics* errors);
   /// The sessions the controls drive: the main run, or in compare mode every method's run.
   std::vector<Session*> Driven() const;
-  /// Every driven run has reached its experiment's generations.
-  bool AtGenerationLimit() const;
   void NotifyGenerationLimit();
   int LeadGeneration() const;
   void ScheduleFrame(double now, double dt);
@@ -158,6 +208,7 @@ class App {
   void AdvanceAll(long long wanted, double budgetSeconds);
   void HandleShortcuts();
   void Layout();
+  void LayoutNarrow();
 
   std::unique_ptr<Impl> impl_;
   std::unique_ptr<Session> main_;

@@ -1,7 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,7 +20,8 @@
 namespace kgp::viewer {
 
 bool BeginPanel(App::Impl& m, const char* name, bool* open, ImGuiWindowFlags flags) {
-  auto it = m.layout.find(name);
+  const char* id = std::strstr(name, "###");  // a title that changes keeps its window's place
+  auto it = m.layout.find(id ? id + 3 : name);
   if (it != m.layout.end()) {
     const ImGuiCond cond = m.applyLayout ? ImGuiCond_Always : ImGuiCond_Appearing;
     ImGui::SetNextWindowPos(ImVec2(it->second.x, it->second.y), cond);
@@ -45,9 +49,40 @@ void HelpMarker(const char* text) {
   }
 }
 
+void WrappedText(const std::string& text) {
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextUnformatted(text.c_str(), text.c_str() + text.size());
+  ImGui::PopTextWrapPos();
+}
+
+void Caption(const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  WrappedText(text);
+  ImGui::PopStyleColor();
+}
+
 namespace {
 
 const ImVec4 kErrorColour(1, 0.45f, 0.4f, 1), kWarningColour(1, 0.8f, 0.3f, 1);
+
+// SameLine if an item `width` pixels wide still fits on the current line, else a new line.
+void SameLineIfFits(float width) {
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float end = ImGui::GetItemRectMax().x + spacing + width;
+  if (end <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+
+// A checkbox placed after the previous item if it fits there.
+bool FlowCheckbox(const char* label, bool* value) {
+  SameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label, nullptr, true).x);
+  return ImGui::Checkbox(label, value);
+}
+
+// A button placed after the previous item if it fits there.
+bool FlowButton(const char* label) {
+  SameLineIfFits(ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2);
+  return ImGui::Button(label);
+}
 
 void Tooltip(const char* text) {
   if (ImGui::IsItemHovered() && text) ImGui::SetTooltip("%s", text);
@@ -57,10 +92,6 @@ const char* const kSpeedNames[] = {"real time x 1", "x 10", "x 100", "x 1000", "
 static_assert(sizeof kSpeedNames / sizeof kSpeedNames[0] == kSpeedCount, "ORDER: Speed");
 
 void DrawRunButtons(App& app) {
-  if (ImGui::Button(app.Running() ? "Pause" : "Play", ImVec2(ImGui::GetFontSize() * 4, 0)))
-    app.Running() ? app.Pause() : app.Play();
-  Tooltip("Evolve on-line while the robot drives (shortcut: space).");
-  ImGui::SameLine();
   if (ImGui::Button("Step")) app.Step(1);
   Tooltip("Pause and advance by one control step (shortcut: '.').");
   ImGui::SameLine();
@@ -69,54 +100,95 @@ void DrawRunButtons(App& app) {
   ImGui::SameLine();
   if (ImGui::Button("+10 gen")) app.RunGenerations(10);
   Tooltip("Evolve ten more generations as fast as possible, then pause.");
+  ImGui::SameLine();
   int speed = static_cast<int>(app.GetSpeed());
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 3.2f);
   if (ImGui::Combo("speed", &speed, kSpeedNames, kSpeedCount)) app.SetSpeed(static_cast<Speed>(speed));
   Tooltip("Simulated time per wall-clock second; turbo evolves as fast as the frame budget allows.");
 }
 
-void DrawProgress(App& app) {
-  const exp::Run& run = app.Main().Run();
-  AppState s = app.State();
-  char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "generation %d / %d", s.generation, run.Experiment().generations);
-  ImGui::ProgressBar(static_cast<float>(run.GenerationProgress()), ImVec2(-1, 0), overlay);
-  Tooltip("A generation is population/2 tournaments; the bar shows the current one.");
-  ImGui::Text("best %.4g   avg %.4g   entropy %.3f", s.bestFitness, s.avgFitness, s.entropy);
-  const double stepsPerGeneration = static_cast<double>(run.Experiment().evolution.population) / 2 *
-                                    run.Experiment().evolution.tournament * run.Experiment().evolution.stepsPerEval;
-  ImGui::TextDisabled("%.0f fps   %.0f steps/s   %.2f gen/s", s.fps, s.stepsPerSecond,
-                      s.stepsPerSecond / stepsPerGeneration);
+// The evolution's pace, as a tooltip of the progress bar (the line before).
+void ProgressTooltip(const exp::Run& lead, const AppState& s) {
+  if (!ImGui::IsItemHovered()) return;
+  const exp::EvolutionParams& e = lead.Experiment().evolution;
+  const double stepsPerGeneration = static_cast<double>(e.population) / 2 * e.tournament * e.stepsPerEval;
+  ImGui::SetTooltip("A generation is population/2 tournaments (%.0f control steps); the bar shows the current one.\n"
+                    "%.0f fps   %.0f control steps/s   %.2f generations/s",
+                    stepsPerGeneration, s.fps, s.stepsPerSecond, s.stepsPerSecond / stepsPerGeneration);
 }
 
-void DrawTools(App::Impl& m) {
-  ImGui::TextUnformatted("Click in the world:");
-  HelpMarker("Select to drag robots and objects (the run goes on in the edited world); the add tools "
-             "place a new object where you click; Delete removes the object clicked. Right-drag pans, "
-             "the wheel zooms.");
-  for (int t = 0; t < kToolCount; ++t) {
-    if (t % 3 != 0) ImGui::SameLine();
-    if (ImGui::RadioButton(ToolName(static_cast<Tool>(t)), m.view.tool == static_cast<Tool>(t)))
-      m.view.tool = static_cast<Tool>(t);
+// The progress of the run the controls count in: the main run's, or in compare mode the
+// slowest method's.
+void DrawProgress(App& app, App::Impl& m) {
+  const exp::Run* lead = &app.Main().Run();
+  if (m.compare && !m.compareRuns.empty()) {
+    lead = &m.compareRuns.front()->session.Run();
+    for (const auto& c : m.compareRuns)
+      if (c->session.Run().Generation() < lead->Generation()) lead = &c->session.Run();
   }
-  ImGui::Checkbox("IR rays", &m.style.sensorRays);
-  ImGui::SameLine();
-  ImGui::Checkbox("trace", &m.style.trace);
-  ImGui::SameLine();
-  ImGui::Checkbox("light", &m.style.lightFalloff);
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "%d of %d generations done", lead->Generation(), lead->Experiment().generations);
+  ImGui::ProgressBar(static_cast<float>(lead->GenerationProgress()), ImVec2(-1, 0), overlay);
+  ProgressTooltip(*lead, app.State());
+  if (m.compare) {
+    Caption(std::to_string(m.compareRuns.size()) + " methods side by side: their numbers are in the Compare window.");
+  } else {
+    AppState s = app.State();
+    char numbers[128];
+    std::snprintf(numbers, sizeof numbers, "best %.4g   average %.4g   diversity %.3f", s.bestFitness, s.avgFitness, s.entropy);
+    WrappedText(numbers);
+    Tooltip("Fitness of the last generation's champion and the population's average; diversity is the "
+            "population's entropy (0: every program scores alike).");
+  }
+}
+
+// The text size, for projectors and large rooms.
+void DrawTextSize(App& app) {
+  static const char* const kTextScaleNames[] = {"text 100 %", "text 125 %", "text 150 %", "text 200 %"};
+  static_assert(sizeof kTextScaleNames / sizeof kTextScaleNames[0] == std::size(kTextScales), "ORDER: kTextScales");
+  int current = 0;
+  for (std::size_t i = 0; i < std::size(kTextScales); ++i)
+    if (app.TextScale() == kTextScales[i]) current = static_cast<int>(i);
+  const float width = ImGui::CalcTextSize(kTextScaleNames[3]).x + ImGui::GetFrameHeight() + ImGui::GetStyle().FramePadding.x * 2;
+  SameLineIfFits(width);
+  ImGui::SetNextItemWidth(width);
+  if (ImGui::Combo("##text size", &current, kTextScaleNames, static_cast<int>(std::size(kTextScales))))
+    app.SetTextScale(kTextScales[current]);
+  Tooltip("Larger text for a projector; on a narrow screen the windows are shown one at a time.");
 }
 
 }  // namespace
 
+/// The World window's tool bar: what a click does, what the view draws, the text size.
+void DrawWorldTools(App& app, App::Impl& m) {
+  int tool = static_cast<int>(m.view.tool);
+  const char* names[kToolCount];
+  for (int t = 0; t < kToolCount; ++t) names[t] = ToolName(static_cast<Tool>(t));
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize("Add light box").x + ImGui::GetFrameHeight() + ImGui::GetStyle().FramePadding.x * 2);
+  if (ImGui::Combo("click", &tool, names, kToolCount)) m.view.tool = static_cast<Tool>(tool);
+  Tooltip("Select to drag robots and objects (the run goes on in the edited world); the add tools "
+          "place a new object where you click; Delete removes the object clicked. Right-drag pans, "
+          "the wheel zooms.");
+  FlowCheckbox("senses", &m.style.sensorRays);
+  Tooltip("What the robot senses: its 8 infrared sensors as red rays, longer and brighter the nearer an "
+          "obstacle; its 8 light sensors as yellow bars, longer the brighter the light.");
+  FlowCheckbox("motors", &m.style.motorArrows);
+  Tooltip("Each wheel's command as an arrow: forwards or backwards, longer the faster.");
+  FlowCheckbox("trace", &m.style.trace);
+  FlowCheckbox("light", &m.style.lightFalloff);
+  DrawTextSize(app);
+}
+
 void DrawControls(App& app, App::Impl& m) {
-  if (!BeginPanel(m, "Controls")) return ImGui::End();
   DrawRunButtons(app);
-  DrawProgress(app);
-  DrawTools(m);
+  DrawProgress(app, m);
   bool compare = app.Comparing();
-  if (ImGui::Checkbox("Compare all methods", &compare)) app.SetCompare(compare);
+  if (ImGui::Checkbox("Compare all methods", &compare)) {
+    if (compare) app.SetCompare(true);
+    else m.confirmLeaveCompare = true;  // asked first: leaving ends the runs
+  }
   Tooltip("Run every GP method on the same task and seed, each with its own world and population.");
-  if (m.status.empty()) return ImGui::End();
+  if (m.status.empty()) return;
   if (!m.statusError) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.6f, 0.9f, 0.6f, 1));
     ImGui::TextWrapped("%s", m.status.c_str());
@@ -126,9 +198,34 @@ void DrawControls(App& app, App::Impl& m) {
     if (!m.messageOpen && ImGui::SmallButton("Show")) m.messageOpen = true;
     if (!m.messageOpen) ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-    ImGui::TextUnformatted(headline.c_str());
+    ImGui::TextWrapped("%s", headline.c_str());
   }
   ImGui::PopStyleColor();
+}
+
+// [SECTION] Narrow displays ----------------------------------------------------------------------
+
+float NarrowViewsHeight() { return ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y * 2; }
+
+void DrawNarrowViews(App& app, App::Impl& m) {
+  static const char* const kNarrowViewNames[] = {"Lesson", "World", "Plots", "Program", "Experiment"};
+  static_assert(sizeof kNarrowViewNames / sizeof kNarrowViewNames[0] == static_cast<int>(NarrowView::kCount),
+                "ORDER: NarrowView");
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, NarrowViewsHeight()));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("##views", nullptr, flags)) {
+    for (int v = 0; v < static_cast<int>(NarrowView::kCount); ++v) {
+      if (v > 0) ImGui::SameLine();
+      const bool current = m.narrowView == static_cast<NarrowView>(v);
+      if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::Button(kNarrowViewNames[v])) m.narrowView = static_cast<NarrowView>(v);
+      if (current) ImGui::PopStyleColor();
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton(app.Running() ? "||" : ">")) app.Running() ? app.Pause() : app.Play();
+  }
   ImGui::End();
 }
 
@@ -189,12 +286,14 @@ namespace {
 // The tooltip of a key of the experiment panel's object: a method parameter's from its table.
 using KeyTooltip = std::function<std::string(const std::string& key)>;
 
-// One editable field per scalar of a JSON object; nested objects become tree nodes.
-bool EditJsonObject(base::Json* object, const KeyTooltip& tooltipOf) {
+// One editable field per scalar of a JSON object (but the keys `hidden` names); nested objects
+// become tree nodes.
+bool EditJsonObject(base::Json* object, const KeyTooltip& tooltipOf, const std::function<bool(const std::string&)>& hidden = {}) {
   bool changed = false;
   for (auto it = object->begin(); it != object->end(); ++it) {
     const std::string& key = it.key();
     base::Json& v = it.value();
+    if (hidden && hidden(key)) continue;
     const std::string tip = tooltipOf(key);
     ImGui::PushID(key.c_str());
     if (v.is_boolean()) {
@@ -211,7 +310,7 @@ bool EditJsonObject(base::Json* object, const KeyTooltip& tooltipOf) {
       if (ImGui::InputText(key.c_str(), &s)) v = s, changed = true;
     } else if (v.is_object()) {
       if (ImGui::TreeNode(key.c_str())) {
-        changed = EditJsonObject(&v, tooltipOf) || changed;
+        changed = EditJsonObject(&v, tooltipOf, hidden) || changed;
         ImGui::TreePop();
       }
     } else {
@@ -240,15 +339,19 @@ KeyTooltip MethodTooltips(std::string method) {
   };
 }
 
+// The presets by their experiments' names ("obstacle avoidance, tree GP"); the file names
+// show in each entry's tooltip.
 void DrawPresets(App& app, App::Impl& m) {
   const std::vector<Preset>& presets = m.host.presets;
   std::string current = "(" + app.Main().Document().name + ")";  // loaded from elsewhere
-  for (const Preset& p : presets)
-    if (p.file == m.presetFile) current = exp::FileName(p.file);
+  for (std::size_t i = 0; i < presets.size(); ++i)
+    if (presets[i].file == m.presetFile) current = m.presetLabels[i];
   if (ImGui::BeginCombo("preset", current.c_str())) {
-    for (const Preset& p : presets) {
-      std::string label = exp::FileName(p.file);
-      if (ImGui::Selectable(label.c_str(), p.file == m.presetFile)) app.LoadPreset(p.file);
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+      ImGui::PushID(static_cast<int>(i));
+      if (ImGui::Selectable(m.presetLabels[i].c_str(), presets[i].file == m.presetFile)) app.LoadPreset(presets[i].file);
+      Tooltip(presets[i].file.c_str());
+      ImGui::PopID();
     }
     ImGui::EndCombo();
   }
@@ -258,10 +361,11 @@ void DrawPresets(App& app, App::Impl& m) {
 void DrawMethodChoice(App::Impl& m) {
   base::Json& method = m.draft["method"];
   std::string name = method.value("name", "tree");
-  if (ImGui::BeginCombo("method", name.c_str())) {
+  const gp::MethodInfo* current = gp::FindMethod(name);
+  if (ImGui::BeginCombo("method", current ? current->plainName : name.c_str())) {
     for (const gp::MethodInfo& info : gp::Methods()) {
       const bool selected = name == info.name;
-      if (ImGui::Selectable(info.name, selected) && !selected) {
+      if (ImGui::Selectable(info.plainName, selected) && !selected) {
         method = info.defaults();
         method["name"] = info.name;
         m.draftDirty = true;
@@ -270,12 +374,39 @@ void DrawMethodChoice(App::Impl& m) {
     }
     ImGui::EndCombo();
   }
-  if (const gp::MethodInfo* info = gp::FindMethod(name)) Tooltip((std::string(info->title) + ": " + info->summary).c_str());
+  if (const gp::MethodInfo* info = gp::FindMethod(name)) {
+    Tooltip((std::string(info->plainName) + ": " + info->summary).c_str());
+    Caption(info->summary);
+  }
 }
 
-void ApplyDraft(App& app, App::Impl& m) {
-  base::Diagnostics ds;
-  app.LoadExperimentText(base::DumpJson(m.draft), m.presetFile, &ds);  // a refusal says why itself
+// The edits of the draft against the experiment in force, as "path: old -> new" lines.
+void DiffJson(const base::Json& now, const base::Json& draft, const std::string& path, std::vector<std::string>* out) {
+  if (draft.is_object() && now.is_object()) {
+    for (auto it = draft.begin(); it != draft.end(); ++it)
+      DiffJson(now.contains(it.key()) ? now[it.key()] : base::Json(), it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+    return;
+  }
+  if (now != draft) out->push_back(path + ": " + (now.is_null() ? "(none)" : now.dump()) + " -> " + draft.dump());
+}
+
+// Pending edits, with Apply and restart beside them; the experiment in force is unchanged.
+void DrawPending(App& app, App::Impl& m) {
+  if (!m.draftDirty) return;
+  std::vector<std::string> edits;
+  DiffJson(exp::ResolvedExperimentJson(app.Main().Document()), m.draft, "", &edits);
+  if (edits.empty()) return void(m.draftDirty = false);
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.32f, 0.26f, 0.08f, 1));
+  const float lines = static_cast<float>(std::min<std::size_t>(edits.size(), 3) + 2);
+  ImGui::BeginChild("##pending", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * lines + ImGui::GetFrameHeightWithSpacing()), true);
+  ImGui::TextUnformatted("Not applied yet (the run goes on as it was):");
+  for (std::size_t i = 0; i < std::min<std::size_t>(edits.size(), 3); ++i) ImGui::BulletText("%s", edits[i].c_str());
+  if (edits.size() > 3) ImGui::TextDisabled("... and %zu more", edits.size() - 3);
+  if (ImGui::Button("Apply and restart")) app.ApplyDraft();
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) app.DiscardDraft();
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
 }
 
 void DrawFileButtons(App& app, App::Impl& m) {
@@ -283,17 +414,19 @@ void DrawFileButtons(App& app, App::Impl& m) {
   Tooltip("Open an experiment (.json) to run it, or browse results: a run folder's stats.csv or the "
           "summary.json of `kgp report`.");
   if (m.host.saveFile) {
-    if (m.host.openFile) ImGui::SameLine();
-    if (ImGui::Button("Save experiment")) m.host.saveFile("experiment.json", app.ExperimentJson());
+    if (FlowButton("Save experiment")) m.host.saveFile("experiment.json", app.ExperimentJson());
     Tooltip("The self-contained experiment (edited world and script included) as JSON.");
-    ImGui::SameLine();
-    if (ImGui::Button("Stats CSV")) m.host.saveFile("stats.csv", app.StatsCsv());
-    Tooltip("One row per generation, the same columns and bytes as `kgp run` writes.");
-    ImGui::SameLine();
-    if (ImGui::Button("Best controller")) m.host.saveFile("best.json", app.BestControllerJson());
+    if (m.compare) {
+      if (FlowButton("Comparison CSV")) ExportComparison(app, m);
+      Tooltip("Every method's statistics, one row per method and generation, and the experiment.");
+    } else {
+      if (FlowButton("Stats CSV")) m.host.saveFile("stats.csv", app.StatsCsv());
+      Tooltip("One row per generation, the same columns and bytes as `kgp run` writes.");
+    }
+    if (FlowButton("Best controller")) m.host.saveFile("best.json", app.BestControllerJson());
     Tooltip("The last generation's best program as a controller/1 file (see `kgp eval`).");
   }
-  if (m.host.shareLink && ImGui::Button("Share link")) m.host.shareLink(app.ExperimentJson());
+  if (m.host.shareLink && FlowButton("Share link")) m.host.shareLink(app.ExperimentJson());
   Tooltip("A link that opens this exact experiment (world edits and script included) and seed.");
 }
 
@@ -301,27 +434,44 @@ void DrawFileButtons(App& app, App::Impl& m) {
 
 void DrawExperimentPanel(App& app, App::Impl& m) {
   if (!BeginPanel(m, "Experiment")) return ImGui::End();
+  if (ImGui::BeginTabBar("##experiment")) {
+    if (ImGui::BeginTabItem("Settings")) {
+      DrawSettings(app, m);
+      ImGui::EndTabItem();
+    }
+    const ImGuiTabItemFlags fitnessFlags = m.showFitness ? ImGuiTabItemFlags_SetSelected : 0;
+    m.showFitness = false;
+    if (ImGui::BeginTabItem("Fitness function", nullptr, fitnessFlags)) {
+      DrawFitnessTab(app, m);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+void DrawSettings(App& app, App::Impl& m) {
   DrawPresets(app, m);
   DrawFileButtons(app, m);
   ImGui::Separator();
-  ImGui::TextDisabled("Changes apply when the run restarts.");
+  DrawPending(app, m);
+  if (!m.draftDirty) {
+    Caption("Changes below apply when you press Apply and restart.");
+  }
   ImGui::PushItemWidth(ImGui::GetFontSize() * 9);
   long long seed = m.draft.value("seed", 1LL);
   if (ImGui::InputScalar("seed", ImGuiDataType_S64, &seed)) m.draft["seed"] = seed, m.draftDirty = true;
   Tooltip(ExperimentKeyTooltip("seed"));
   DrawMethodChoice(m);
   if (ImGui::CollapsingHeader("Method parameters", ImGuiTreeNodeFlags_DefaultOpen))
-    m.draftDirty = EditJsonObject(&m.draft["method"], MethodTooltips(m.draft["method"].value("name", ""))) || m.draftDirty;
+    m.draftDirty = EditJsonObject(&m.draft["method"], MethodTooltips(m.draft["method"].value("name", "")),
+                                  [](const std::string& key) { return key == "name"; }) ||  // the combo above
+                   m.draftDirty;
   if (ImGui::CollapsingHeader("Evolution", ImGuiTreeNodeFlags_DefaultOpen))
     m.draftDirty = EditJsonObject(&m.draft["evolution"], Tooltips("An evolution parameter (docs/evolution.md).")) || m.draftDirty;
   if (ImGui::CollapsingHeader("Task parameters") && m.draft["task"].contains("params"))
     m.draftDirty = EditJsonObject(&m.draft["task"]["params"], Tooltips("A param of the fitness script.")) || m.draftDirty;
   ImGui::PopItemWidth();
-  ImGui::BeginDisabled(!m.draftDirty);
-  if (ImGui::Button("Apply and restart")) ApplyDraft(app, m);
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("Discard")) m.draft = exp::ResolvedExperimentJson(app.Main().Document()), m.draftDirty = false;
   constexpr std::size_t kShown = 50;  // a document can hold thousands of mistakes
   ImGui::PushTextWrapPos(0);
   for (std::size_t i = 0; i < std::min(kShown, m.loadDiagnostics.size()); ++i) {
@@ -331,13 +481,29 @@ void DrawExperimentPanel(App& app, App::Impl& m) {
   }
   ImGui::PopTextWrapPos();
   if (m.loadDiagnostics.size() > kShown) ImGui::TextDisabled("... and %zu more", m.loadDiagnostics.size() - kShown);
-  ImGui::End();
 }
 
 // [SECTION] Fitness editor ------------------------------------------------------------------------
 
+// The tab: the editor, or (while the large window is open) a way back to it.
+void DrawFitnessTab(App& app, App::Impl& m) {
+  if (m.fitnessLarge) {
+    Caption("The script is open in the large Fitness function window.");
+    if (ImGui::Button("Edit here")) m.fitnessLarge = false;
+    return;
+  }
+  if (ImGui::SmallButton("Large window")) m.fitnessLarge = true;
+  Tooltip("Edit the script in a window over the world, wide enough for its lines.");
+  DrawFitnessEditor(app, m);
+}
+
+void DrawLargeFitnessEditor(App& app, App::Impl& m) {
+  if (!m.fitnessLarge) return;
+  if (BeginPanel(m, "Fitness function", &m.fitnessLarge)) DrawFitnessEditor(app, m);
+  ImGui::End();
+}
+
 void DrawFitnessEditor(App& app, App::Impl& m) {
-  if (!BeginPanel(m, "Fitness function")) return ImGui::End();
   const float diagH = ImGui::GetTextLineHeightWithSpacing() * (2.5f + std::min<std::size_t>(4, m.fitnessDiagnostics.size()));
   if (ImGui::InputTextMultiline("##script", &m.fitnessText, ImVec2(-1, std::max(60.0f, ImGui::GetContentRegionAvail().y - diagH)),
                                 ImGuiInputTextFlags_AllowTabInput)) {
@@ -368,7 +534,6 @@ void DrawFitnessEditor(App& app, App::Impl& m) {
     ImGui::TextColored(d.severity == base::Severity::kError ? kErrorColour : kWarningColour,
                        "%d:%d: %s", d.line, d.column, d.message.c_str());
   ImGui::PopTextWrapPos();
-  ImGui::End();
 }
 
 // [SECTION] World and inspector -------------------------------------------------------------------
@@ -378,6 +543,7 @@ void DrawWorldWindow(App& app, App::Impl& m) {
   const bool open = BeginPanel(m, "World", nullptr, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   ImGui::PopStyleVar();
   if (open) {
+    DrawWorldTools(app, m);
     WorldViewStyle style = m.style;
     if (app.GetSpeed() == Speed::kTurbo && app.Running()) style.sensorRays = style.trace = false;  // lighter
     m.view.Draw("##world", app.Main().World(), &app.Main(), ImVec2(-1, -1), style);
@@ -430,7 +596,7 @@ void DrawInspector(App& app, App::Impl& m) {
     DrawObjectInspector(app, m, *world.FindObject(sel.object));
   } else {
     sel = {};
-    ImGui::TextDisabled("Click a robot to see its 16 sensor values and motor commands live, or an object to edit it.");
+    Caption("Click a robot to see its 16 sensor values and motor commands live, or an object to edit it.");
   }
   ImGui::End();
 }
@@ -439,29 +605,69 @@ void DrawInspector(App& app, App::Impl& m) {
 
 namespace {
 
-// One plot of the columns `names` (exp::StatsColumns() names), legends from the table.
-void PlotColumns(const StatsSeries& series, const char* title, const std::vector<const char*>& names) {
-  std::vector<PlotSeries> lines;
-  int colour = 0;
-  for (const char* name : names) {
-    const int c = exp::StatsColumnIndex(name);
-    const std::vector<double>& v = series.Column(c);
-    lines.push_back({exp::StatsColumns()[static_cast<std::size_t>(c)].label, v.data(), v.size(), SeriesColor(colour++)});
-  }
-  Plot(title, title, lines.data(), static_cast<int>(lines.size()), ImVec2(-1, ImGui::GetFontSize() * 10));
-}
-
-// Columns drawn together, always; every other column gets a plot of its own once it is used.
+// Columns drawn together, always, under a plain title and a one-line caption; every other
+// column gets a plot of its own once it is used.
 struct PlotGroup {
   const char* title;
+  const char* caption;
   std::vector<const char*> names;
+  bool smooth;  // noisy per-generation values: a moving average over them
+  double yMin = kAutoRange, yMax = kAutoRange;  // a fixed y range (behaviour types 1-3)
 };
 const std::vector<PlotGroup>& PlotGroups() {
-  static const std::vector<PlotGroup> kGroups = {{"Fitness", {"best_fitness", "avg_fitness"}},
-                                                 {"Entropy", {"entropy"}},
-                                                 {"Program size", {"avg_size", "avg_sc", "avg_ec"}},
-                                                 {"Collisions", {"collisions"}}};
+  static const std::vector<PlotGroup> kGroups = {
+      {"How good the programs are (fitness)",
+       "Higher is better. Best: the generation's champion; average: the whole population.",
+       {"best_fitness", "avg_fitness"}, true},
+      {"How often the robot touched something",
+       "Control steps of the generation in which the robot touched an obstacle. Lower is better.",
+       {"collisions"}, true},
+      {"Champion's behaviour type", "1 blind, 2 reactive, 3 purposeful (on the test world; docs/behaviour.md).",
+       {"behaviour"}, false, 0.5, 3.5},
+      {"How varied the population is (entropy)",
+       "0 when every program scores alike; falls as the population converges.", {"entropy"}, false},
+      {"How big the programs are", "Average nodes (size), structural (SC) and evaluational (EC) complexity.",
+       {"avg_size", "avg_sc", "avg_ec"}, false},
+  };
   return kGroups;
+}
+
+// The behaviour column as a step line: each classification holds until the next, nothing
+// before the first (0 in the column means "not classified after this generation").
+std::vector<double> HeldBehaviour(const std::vector<double>& column) {
+  std::vector<double> held(column.size(), std::numeric_limits<double>::quiet_NaN());
+  double last = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < column.size(); ++i) held[i] = last = column[i] > 0 ? column[i] : last;
+  return held;
+}
+
+// One plot of a group. Series with exactly the same values are one line, labelled with every
+// name ("size = SC = EC"), and the caption says so.
+void PlotGroupColumns(const StatsSeries& series, const PlotGroup& g) {
+  std::vector<std::vector<double>> values;
+  std::vector<std::string> labels;
+  for (const char* name : g.names) {
+    const int c = exp::StatsColumnIndex(name);
+    std::vector<double> v = std::string(name) == "behaviour" ? HeldBehaviour(series.Column(c)) : series.Column(c);
+    const std::string label = exp::StatsColumns()[static_cast<std::size_t>(c)].label;
+    auto same = std::find(values.begin(), values.end(), v);
+    if (same != values.end() && !v.empty()) labels[static_cast<std::size_t>(same - values.begin())] += " = " + label;
+    else values.push_back(std::move(v)), labels.push_back(label);
+  }
+  std::vector<PlotSeries> lines;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    lines.push_back({labels[i].c_str(), values[i].data(), values[i].size(), SeriesColor(static_cast<int>(i))});
+    lines.back().smooth = g.smooth;
+  }
+  Plot(g.title, g.title, lines.data(), static_cast<int>(lines.size()), ImVec2(-1, ImGui::GetFontSize() * 9), g.yMin, g.yMax);
+  Caption(std::string(g.caption) + (values.size() < g.names.size() ? " Equal lines are drawn once." : ""));
+}
+
+void PlotColumn(const StatsSeries& series, const exp::StatsColumn& column) {
+  const std::vector<double>& v = series.Column(exp::StatsColumnIndex(column.name));
+  PlotSeries line{column.label, v.data(), v.size(), SeriesColor(0)};
+  Plot(column.label, column.label, &line, 1, ImVec2(-1, ImGui::GetFontSize() * 8));
+  Caption(column.tooltip);
 }
 
 }  // namespace
@@ -473,7 +679,7 @@ void DrawPlots(App& app, App::Impl& m) {
     return ImGui::End();
   }
   m.series.Sync(app.Main().Run().History());
-  if (m.series.Rows() == 0) ImGui::TextDisabled("Plots grow as generations finish.");
+  if (m.series.Rows() == 0) Caption("Plots grow as generations finish.");
   DrawStatsPlots(m.series);
   ImGui::End();
 }
@@ -482,13 +688,17 @@ void DrawStatsPlots(const StatsSeries& series) {
   const std::vector<exp::StatsColumn>& columns = exp::StatsColumns();
   std::vector<bool> grouped(columns.size(), false);
   for (const PlotGroup& g : PlotGroups()) {
-    PlotColumns(series, g.title, g.names);
+    const bool classified = g.names.front() != std::string("behaviour") || series.Used(exp::StatsColumnIndex("behaviour"));
+    if (classified) PlotGroupColumns(series, g);
     for (const char* name : g.names) grouped[static_cast<std::size_t>(exp::StatsColumnIndex(name))] = true;
   }
   for (std::size_t c = 0; c < columns.size(); ++c)
-    if (!grouped[c] && series.Used(static_cast<int>(c))) PlotColumns(series, columns[c].label, {columns[c].name});
-  if (ImGui::CollapsingHeader("What the columns mean"))
+    if (!grouped[c] && series.Used(static_cast<int>(c))) PlotColumn(series, columns[c]);
+  if (ImGui::CollapsingHeader("What the columns mean")) {
+    ImGui::PushTextWrapPos(0);
     for (const exp::StatsColumn& c : columns) ImGui::BulletText("%s: %s", c.label, c.tooltip);
+    ImGui::PopTextWrapPos();
+  }
 }
 
 // [SECTION] Results -------------------------------------------------------------------------------
@@ -503,17 +713,36 @@ void DrawResultsWindow(App::Impl& m) {
 
 // [SECTION] Program -------------------------------------------------------------------------------
 
+std::string BehaviourLine(const exp::Run& run) {
+  const exp::TaskKind task = run.Experiment().task.behaviour;
+  if (task == exp::TaskKind::kNone || run.Experiment().classifyEvery <= 0) return "";
+  const std::vector<exp::Stats>& h = run.History();
+  auto it = std::find_if(h.rbegin(), h.rend(), [](const exp::Stats& s) { return s.behaviour > 0; });
+  if (it == h.rend()) return "Behaviour: the champion's type is measured every " + std::to_string(run.Experiment().classifyEvery) +
+                             " generations, on the test world.";
+  return "Behaviour: Type " + std::to_string(it->behaviour) + ", " + exp::BehaviourTypeWords(task, it->behaviour) +
+         " (champion of generation " + std::to_string(it->generation) + ", on the test world)";
+}
+
 void DrawProgram(App& app, App::Impl& m) {
   if (!BeginPanel(m, "Program")) return ImGui::End();
-  const exp::Run& run = app.Main().Run();
+  const exp::Run& run = ShownSession(app, m).Run();
+  if (m.compare) {
+    Caption("Compare mode: the run selected in the Compare window (click a header there).");
+  }
   if (run.History().empty()) {
-    ImGui::TextDisabled("The best program appears after the first generation.");
+    Caption("The best program appears after the first generation.");
     return ImGui::End();
   }
   const exp::Stats& last = run.History().back();
-  ImGui::Text("Champion of generation %d (%s)", last.generation, run.Experiment().method.c_str());
+  const gp::MethodInfo* method = gp::FindMethod(run.Experiment().method);
+  ImGui::Text("Champion of generation %d (%s)", last.generation, method ? method->plainName : run.Experiment().method.c_str());
   HelpMarker("The individual with the best mean fitness over its own evaluations, with the functions, "
              "modules or ADFs it uses.");
+  const std::string behaviour = BehaviourLine(run);
+  if (!behaviour.empty()) {
+    WrappedText(behaviour);
+  }
   if (ImGui::Button("Watch the best")) app.WatchBest();
   Tooltip("Run this program alone in a copy of the current world.");
   ImGui::SameLine();

@@ -1,6 +1,8 @@
 #include "core/viewer/plot.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 namespace kgp::viewer {
@@ -135,29 +137,54 @@ void DrawBand(ImDrawList* dl, const Frame& f, const PlotSeries& s) {
   }
 }
 
-void DrawLines(ImDrawList* dl, const Frame& f, const PlotSeries& s) {
+// A polyline through value(i) for i < count, broken where a value is not finite.
+template <typename Value>
+void DrawPolyline(ImDrawList* dl, const Frame& f, std::size_t count, ImU32 colour, float thickness, Value value) {
   ImVec2 prev;
   bool havePrev = false;
-  for (std::size_t i = 0; i < s.count; ++i) {
-    if (!std::isfinite(s.values[i])) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = value(i);
+    if (!std::isfinite(v)) {
       havePrev = false;
       continue;
     }
-    ImVec2 p = f.At(static_cast<double>(i), s.values[i]);
-    if (havePrev) dl->AddLine(prev, p, s.color, 1.5f);
-    else if (s.count == 1) dl->AddCircleFilled(p, 2.5f, s.color);
+    ImVec2 p = f.At(static_cast<double>(i), v);
+    if (havePrev) dl->AddLine(prev, p, colour, thickness);
+    else if (count == 1) dl->AddCircleFilled(p, 2.5f, colour);
     prev = p;
     havePrev = true;
   }
 }
 
-void DrawLegend(ImDrawList* dl, const Frame& f, const PlotSeries* series, int n) {
-  float x = f.min.x + 6;
-  const float y = f.min.y + 4, h = ImGui::GetFontSize();
+void DrawLines(ImDrawList* dl, const Frame& f, const PlotSeries& s) {
+  auto raw = [&](std::size_t i) { return s.values[i]; };
+  if (!s.smooth || s.count <= 2 * kSmoothRadius) return DrawPolyline(dl, f, s.count, s.color, 1.5f, raw);
+  const ImU32 faint = (s.color & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 80);
+  DrawPolyline(dl, f, s.count, faint, 1.0f, raw);
+  DrawPolyline(dl, f, s.count, s.color, 2.0f, [&](std::size_t i) { return SmoothedValue(s.values, s.count, i); });
+}
+
+// The legend's height for `width` pixels: one row, or as many as its entries need.
+float LegendRows(const PlotSeries* series, int n, float width) {
+  float x = 0, rows = n > 0 ? 1 : 0;
   for (int s = 0; s < n; ++s) {
+    const float w = 28 + ImGui::CalcTextSize(series[s].label).x;
+    if (x > 0 && x + w > width) rows += 1, x = 0;
+    x += w;
+  }
+  return rows;
+}
+
+// Beside the title, wrapping to rows of its own if the title's row is too short.
+void DrawLegend(ImDrawList* dl, ImVec2 from, float right, const PlotSeries* series, int n) {
+  const float h = ImGui::GetFontSize(), left = from.x;
+  float x = from.x, y = from.y;
+  for (int s = 0; s < n; ++s) {
+    const float w = 28 + ImGui::CalcTextSize(series[s].label).x;
+    if (x > left && x + w > right) x = left, y += h + 2;
     dl->AddRectFilled(ImVec2(x, y + h * 0.4f), ImVec2(x + 12, y + h * 0.6f), series[s].color);
     dl->AddText(ImVec2(x + 16, y), ImGui::GetColorU32(ImGuiCol_Text), series[s].label);
-    x += 28 + ImGui::CalcTextSize(series[s].label).x;
+    x += w;
   }
 }
 
@@ -184,7 +211,17 @@ void HoverReadout(ImDrawList* dl, const Frame& f, const PlotSeries* series, int 
 
 }  // namespace
 
-bool Plot(const char* id, const char* title, const PlotSeries* series, int seriesCount, ImVec2 size) {
+double SmoothedValue(const double* values, std::size_t count, std::size_t i) {
+  const std::size_t from = i >= kSmoothRadius ? i - kSmoothRadius : 0, to = std::min(count, i + kSmoothRadius + 1);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t j = from; j < to; ++j)
+    if (std::isfinite(values[j])) sum += values[j], ++n;
+  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool Plot(const char* id, const char* title, const PlotSeries* series, int seriesCount, ImVec2 size, double yMin,
+          double yMax) {
   if (size.x < 0) size.x = ImGui::GetContentRegionAvail().x;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton(id, size);
@@ -193,8 +230,16 @@ bool Plot(const char* id, const char* title, const PlotSeries* series, int serie
   const float fontH = ImGui::GetFontSize();
   dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(20, 22, 28, 255), 3);
   dl->AddText(ImVec2(origin.x + 6, origin.y + 2), ImGui::GetColorU32(ImGuiCol_Text), title);
+  // The legend goes on the title's row if it fits there, else on rows of its own below it.
+  const float titleRight = origin.x + 6 + ImGui::CalcTextSize(title).x + fontH;
+  const float right = origin.x + size.x - 6;
+  float legendWidth = 0;
+  for (int i = 0; i < seriesCount; ++i) legendWidth += 28 + ImGui::CalcTextSize(series[i].label).x;
+  const bool besideTitle = titleRight + legendWidth <= right;
+  const ImVec2 legendAt = besideTitle ? ImVec2(titleRight, origin.y + 2) : ImVec2(origin.x + 6, origin.y + fontH + 4);
+  const float legendRows = besideTitle ? 0 : LegendRows(series, seriesCount, right - legendAt.x);
   Frame f;
-  f.min = ImVec2(origin.x + 58, origin.y + fontH + 6);
+  f.min = ImVec2(origin.x + 58, origin.y + fontH + 6 + legendRows * (fontH + 2));
   f.max = ImVec2(origin.x + size.x - 10, origin.y + size.y - fontH - 6);
   std::size_t count = 0;
   double lo = 0, hi = 1;
@@ -204,6 +249,7 @@ bool Plot(const char* id, const char* title, const PlotSeries* series, int serie
     return hovered;
   }
   PadRange(&lo, &hi);
+  if (std::isfinite(yMin) && std::isfinite(yMax) && yMin < yMax) lo = yMin, hi = yMax;
   f.x0 = 0;
   f.x1 = count > 1 ? static_cast<double>(count - 1) : 1;
   f.y0 = lo;
@@ -214,7 +260,7 @@ bool Plot(const char* id, const char* title, const PlotSeries* series, int serie
   for (int s = 0; s < seriesCount; ++s) DrawBand(dl, f, series[s]);
   for (int s = 0; s < seriesCount; ++s) DrawLines(dl, f, series[s]);
   dl->PopClipRect();
-  DrawLegend(dl, f, series, seriesCount);
+  DrawLegend(dl, legendAt, right, series, seriesCount);
   dl->PopClipRect();
   if (hovered) HoverReadout(dl, f, series, seriesCount, count);
   return hovered;

@@ -1,6 +1,7 @@
 // A small line-plot widget on ImGui draw lists: frame, axes with "nice" ticks, one or more
-// series over a shared x axis (generations), a legend, and a hover read-out of every series
-// at the generation under the mouse. No plotting library: this is all the viewer needs.
+// series over a shared x axis (generations), a legend beside the title (never over the
+// curves), a moving average over noisy series, and a hover read-out of every series at the
+// generation under the mouse. No plotting library: this is all the viewer needs.
 //
 //   viewer::PlotSeries s[] = {{"best", best.data(), best.size(), IM_COL32(255, 200, 0, 255)}};
 //   viewer::Plot("##fitness", "Fitness", s, 1, ImVec2(-1, 160));
@@ -8,6 +9,7 @@
 #define KGP_VIEWER_PLOT_H
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,11 +43,22 @@ struct PlotSeries {
   ImU32 color;
   const double* bandLow = nullptr;
   const double* bandHigh = nullptr;
+  /// Noisy values: drawn faint, with their moving average (SmoothedValue) over them.
+  bool smooth = false;
 };
 
-/// Draws the plot as one item of `size` (-1 width: the available width); returns true while
-/// the mouse hovers it.
-bool Plot(const char* id, const char* title, const PlotSeries* series, int seriesCount, ImVec2 size);
+/// The mean of the finite values among values[i - k .. i + k] (k = kSmoothRadius, cut at the
+/// ends); NaN if there is none.
+double SmoothedValue(const double* values, std::size_t count, std::size_t i);
+inline constexpr std::size_t kSmoothRadius = 4;
+
+/// A y range of Plot taken from the data.
+inline constexpr double kAutoRange = std::numeric_limits<double>::quiet_NaN();
+
+/// Draws the plot as one item of `size` (-1 width: the available width), its y axis over
+/// [yMin, yMax] if both are given, else over the data; returns true while the mouse hovers it.
+bool Plot(const char* id, const char* title, const PlotSeries* series, int seriesCount, ImVec2 size,
+          double yMin = kAutoRange, double yMax = kAutoRange);
 
 /// Distinct, colour-blind-friendly line colours (Okabe-Ito), cycled by index.
 ImU32 SeriesColor(int index);

@@ -118,7 +118,7 @@ void Results::DrawSummary() {
               version_.c_str());
   if (summary_.missingRuns > 0)
     ImGui::TextColored(ImVec4(0.95f, 0.7f, 0.3f, 1), "%d listed run(s) missing or unfinished", summary_.missingRuns);
-  for (const std::string& note : summary_.notes) ImGui::TextDisabled("%s", note.c_str());
+  for (const std::string& note : summary_.notes) Caption(note);
   if (!ImGui::BeginTabBar("##results")) return;
   for (const std::string& task : summary_.tasks) {
     if (!ImGui::BeginTabItem(task.c_str())) continue;

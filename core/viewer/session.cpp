@@ -93,6 +93,11 @@ bool Session::MoveRobot(std::size_t index, sim::Vec2 pos, double headingDeg) {
   return true;
 }
 
+void Session::ExtendGenerations(int more) {
+  run_->ExtendGenerations(more);
+  doc_.generations = run_->Experiment().generations;
+}
+
 bool Session::SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics) {
   if (!run_->SetFitnessSource(source, diagnostics)) return false;
   doc_.task.source = source;

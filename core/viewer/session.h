@@ -66,6 +66,9 @@ class Session {
   bool RemoveObject(sim::ObjectId id);
   /// Teleports robot `index` (its start pose in the document moves too).
   bool MoveRobot(std::size_t index, sim::Vec2 pos, double headingDeg);
+  /// Lets the run go on for `more` generations past its limit (the document's generations
+  /// follow, so exports and share links say how long the run was).
+  void ExtendGenerations(int more);
   /// Compiles `source` and, if it compiles, the run uses it from the next step.
   bool SetFitnessSource(const std::string& source, base::Diagnostics* diagnostics);
 

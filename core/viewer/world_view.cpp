@@ -1,6 +1,7 @@
 #include "core/viewer/world_view.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "core/base/det_math.h"
@@ -199,6 +200,7 @@ void WorldView::DrawRobots(ImDrawList* dl, const sim::World& world, const WorldV
     const sim::RobotState& r = world.Robot(world.RobotAt(i));
     const sim::Rot rot = sim::MakeRot(r.pose.heading);
     if (style.sensorRays) DrawSensorRays(dl, r, rot);
+    if (style.sensorRays) DrawLightBars(dl, r, rot, radius);
     const ImVec2 c = ToScreen(r.pose.pos);
     const float rad = static_cast<float>(radius * scale_);
     const ImU32 body = i == 0 ? IM_COL32(60, 140, 90, 255) : IM_COL32(110, 110, 130, 255);
@@ -207,6 +209,43 @@ void WorldView::DrawRobots(ImDrawList* dl, const sim::World& world, const WorldV
     dl->AddCircle(c, rad, selected ? kSelectColor : IM_COL32(20, 20, 20, 255), 32, selected ? 3.0f : 1.5f);
     dl->AddLine(c, ToScreen(r.pose.pos + sim::Rotate(rot, {radius, 0})), IM_COL32(255, 255, 255, 255), 2.5f);
     if (r.collided) dl->AddCircle(c, rad + 3, IM_COL32(255, 60, 40, 220), 32, 2);
+    if (style.motorArrows) DrawMotorArrows(dl, r, rot, world.Khepera());
+  }
+}
+
+// Each light sensor: a yellow bar outward from the rim, longer the more light it reads (the
+// Khepera's ambient readings fall from kLightDark in the dark towards 0 in bright light).
+void WorldView::DrawLightBars(ImDrawList* dl, const sim::RobotState& r, const sim::Rot& rot, double radius) const {
+  for (int s = 0; s < sim::kSensorCount; ++s) {
+    const double light = std::clamp(1 - r.sensors.light[s] / static_cast<double>(sim::kLightDark), 0.0, 1.0);
+    if (light < 0.02) continue;
+    const sim::SensorMount& m = sim::SensorMountAt(s);
+    const sim::Vec2 dir = sim::Rotate(rot, sim::Rotate(sim::MakeRot(m.facingDeg * base::kDegToRad), {1, 0}));
+    const sim::Vec2 rim = r.pose.pos + (radius + 1) * dir;
+    dl->AddLine(ToScreen(rim), ToScreen(rim + (4 + 22 * light) * dir), IM_COL32(250, 200, 40, 230), 3);
+  }
+}
+
+// Each wheel's command: an arrow along the heading from the wheel, forwards or backwards,
+// as long as the robot's diameter at full command.
+void WorldView::DrawMotorArrows(ImDrawList* dl, const sim::RobotState& r, const sim::Rot& rot, const sim::KheperaDef& k) const {
+  const double commands[2] = {r.command.left, r.command.right};
+  const sim::Vec2 forward = sim::Rotate(rot, {1, 0});
+  for (int w = 0; w < 2; ++w) {
+    const double share = std::clamp(commands[w] / k.maxCommand, -1.0, 1.0);
+    if (std::abs(share) < 0.02) continue;
+    const sim::Vec2 wheel = r.pose.pos + sim::Rotate(rot, {0, (w == 0 ? 0.5 : -0.5) * k.wheelBase});
+    const sim::Vec2 tip = wheel + (share * k.diameter) * forward;
+    const ImVec2 a = ToScreen(wheel), b = ToScreen(tip);
+    const ImU32 colour = share > 0 ? IM_COL32(255, 255, 255, 230) : IM_COL32(255, 150, 60, 230);
+    dl->AddLine(a, b, colour, 2.5f);
+    const ImVec2 d(b.x - a.x, b.y - a.y);
+    const float len = std::sqrt(d.x * d.x + d.y * d.y);
+    if (len < 3) continue;
+    const ImVec2 u(d.x / len, d.y / len), n(-u.y, u.x);
+    const float head = std::min(7.0f, len * 0.6f);
+    dl->AddTriangleFilled(b, ImVec2(b.x - u.x * head + n.x * head * 0.6f, b.y - u.y * head + n.y * head * 0.6f),
+                          ImVec2(b.x - u.x * head - n.x * head * 0.6f, b.y - u.y * head - n.y * head * 0.6f), colour);
   }
 }
 
@@ -243,7 +282,9 @@ void WorldView::HandleInput(const sim::World& world, Session* session) {
       ApplyTool(world, session, at);
     }
   }
-  if (dragging_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) Drag(world, session, at);
+  // A release that arrives in the same frame as the last move still ends where the mouse is.
+  const bool held = ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseReleased(ImGuiMouseButton_Left);
+  if (dragging_ && held && io.MousePos.x > -FLT_MAX) Drag(world, session, at);
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) dragging_ = false;
 }
 

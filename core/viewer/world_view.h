@@ -29,7 +29,8 @@ struct Selection {
 
 /// Drawing options.
 struct WorldViewStyle {
-  bool sensorRays = true;
+  bool sensorRays = true;   ///< IR readings as rays, light readings as bars around the body
+  bool motorArrows = true;  ///< each wheel's command as an arrow beside it
   bool trace = true;
   bool lightFalloff = true;
   bool editable = true;  ///< false: a read-only view (compare mode, "watch the best")
@@ -70,6 +71,8 @@ class WorldView {
   void DrawRect(ImDrawList* dl, const sim::ObjectDef& o, ImU32 fill, ImU32 outline) const;
   void DrawTraces(ImDrawList* dl, const Session& session) const;
   void DrawRobots(ImDrawList* dl, const sim::World& world, const WorldViewStyle& style) const;
+  void DrawLightBars(ImDrawList* dl, const sim::RobotState& r, const sim::Rot& rot, double radius) const;
+  void DrawMotorArrows(ImDrawList* dl, const sim::RobotState& r, const sim::Rot& rot, const sim::KheperaDef& k) const;
   void DrawSensorRays(ImDrawList* dl, const sim::RobotState& r, const sim::Rot& rot) const;
 
   bool fitted_ = false;

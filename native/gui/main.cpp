@@ -127,6 +127,7 @@ void OpenPath(const std::string& path) {
 kgp::viewer::Host MakeHost(const std::string& assets) {
   kgp::viewer::Host host;
   host.presets = kgp::shell::LoadPresets(assets + "/experiments");
+  host.lessons = kgp::shell::LoadLessons(assets + "/lessons");
   host.readFile = kgp::shell::ReadTextFile;
   host.saveFile = [](const std::string& name, const std::string& contents) {
     std::string path = AskPath("--file-selection --save --confirm-overwrite --filename=" + name);
@@ -186,7 +187,9 @@ int main(int argc, char** argv) {
   if (o.generations > 0) app.RunGenerations(o.generations);
   constexpr int kSettleFrames = 3;  // windows, tables and tab bars size themselves in the first frames
   int frames = 0, rc = 0;
+  float textScale = 1;  // the text size the fonts were built for
   while (!glfwWindowShouldClose(window)) {
+    if (app.TextScale() != textScale) kgp::shell::SetUiScale(sx, textScale = app.TextScale());
     kgp::shell::BeginFrame();
     app.Frame();
     if (!o.screenshot.empty() && ++frames > kSettleFrames && !app.Busy()) {

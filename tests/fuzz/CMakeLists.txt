@@ -11,6 +11,7 @@
 #   summary        a report's summary.json (the viewer)
 #   compiled       the program engine: random trees with functions and linear programs from the
 #                  bytes, compiled code against the reference interpreters
+#   lesson         the viewer's lesson cards (assets/lessons/*.md)
 # The targets over JSON formats share a structure-aware mutator (json_mutator.h); all share
 # fuzz_common.h.
 #
@@ -29,11 +30,12 @@
 # an 8000-word bitmap: about 25 kB). New inputs go to build/fuzz/<name>; add a crash reproducer
 # (once fixed) to the seed corpus.
 
-# kgp_fuzz_target(NAME): NAME_fuzz.cpp as NAME_fuzz_replay (the ctest test
-# native.NAME.fuzz_corpus over corpus/NAME) and, with KGP_BUILD_FUZZERS, as the libFuzzer binary
-# NAME_fuzz over the instrumented core (kgp_fuzz_core).
+# kgp_fuzz_target(NAME [SOURCES...]): NAME_fuzz.cpp (with SOURCES, files of the core outside
+# kgp_core) as NAME_fuzz_replay (the ctest test native.NAME.fuzz_corpus over corpus/NAME) and,
+# with KGP_BUILD_FUZZERS, as the libFuzzer binary NAME_fuzz over the instrumented core
+# (kgp_fuzz_core).
 function(kgp_fuzz_target name)
-  add_executable(${name}_fuzz_replay ${name}_fuzz.cpp replay_main.cpp)
+  add_executable(${name}_fuzz_replay ${name}_fuzz.cpp replay_main.cpp ${ARGN})
   target_link_libraries(${name}_fuzz_replay PRIVATE kgp_core)
   target_compile_options(${name}_fuzz_replay PRIVATE ${KGP_WARNINGS})
   target_compile_definitions(${name}_fuzz_replay PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -41,7 +43,7 @@ function(kgp_fuzz_target name)
   if(NOT KGP_BUILD_FUZZERS)
     return()
   endif()
-  add_executable(${name}_fuzz ${name}_fuzz.cpp)
+  add_executable(${name}_fuzz ${name}_fuzz.cpp ${ARGN})
   target_link_libraries(${name}_fuzz PRIVATE kgp_fuzz_core)
   target_compile_definitions(${name}_fuzz PRIVATE KGP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
@@ -65,3 +67,4 @@ endif()
 foreach(name fitness snapshot world experiment controller program study classic_world stats summary compiled)
   kgp_fuzz_target(${name})
 endforeach()
+kgp_fuzz_target(lesson "${CMAKE_SOURCE_DIR}/core/viewer/lesson.cpp")  # the card parser needs no ImGui

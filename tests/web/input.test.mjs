@@ -2,12 +2,12 @@
 // view the right way and within limits, Fit shows the whole arena again, and a stretch of random
 // input — wheel events of every mode and size (notches, trackpad fractions, flings) anywhere on
 // the page, clicks, drags, keys and window resizes — ends with no page error, the viewer still
-// answering and running. KGP_INPUT_SECONDS sets the random stretch (default 45).
+// answering and running. KGP_INPUT_SECONDS sets the random stretch (default 60).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openApp, useApp } from './harness.mjs';
 
-const SECONDS = Number(process.env.KGP_INPUT_SECONDS || 45);
+const SECONDS = Number(process.env.KGP_INPUT_SECONDS || 60);
 const app = useApp({ width: 1280, height: 800 });
 
 // A wheel event as a browser sends it (deltaMode 0: pixels, 1: lines, 2: pages) at (x, y).

@@ -52,7 +52,7 @@ test('a share link that does not open says why, and the default experiment runs'
   for (const [name, hash, pattern] of cases) {
     const { page, errors } = await openApp(app.browser.context, app.server.url + hash);
     const state = await page.evaluate(() => window.kgp.state());
-    assert.equal(state.experiment, 'obstacle avoidance, tree GP', name);
+    assert.equal(state.lesson, 'start-here', name);  // the page's first lesson
     await checkGoesOn(page, errors, pattern, `robust-link-${name}.png`);
     await page.close();
   }

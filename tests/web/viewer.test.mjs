@@ -11,6 +11,8 @@ import { SOURCE, decodePng, launch, openApp, useApp } from './harness.mjs';
 
 const SHOTS = process.env.KGP_SCREENSHOT_DIR || null;  // keep screenshots here when set
 const app = useApp();
+/** The experiment the page opens on: the Start-here lesson's. */
+const START_HERE = 'assets/lessons/01-start-here.json';
 
 // The command-line kgp: the native binary when built, else the WebAssembly one.
 function kgp(args) {
@@ -71,7 +73,7 @@ test('statsCsv() equals kgp run, byte for byte, for the same experiment and seed
   await page.evaluate((n) => window.kgp.runGenerations(n), generations);
   const csv = await page.evaluate(() => window.kgp.statsCsv());
   assert.equal(csv.trim().split('\n').length, generations + 1);
-  assert.equal(csv, kgpRunCsv('assets/experiments/obstacle_tree.json', generations));
+  assert.equal(csv, kgpRunCsv(START_HERE, generations));
 
   // Another method and seed, given as a whole experiment: the resolved JSON the app exports.
   const dir = mkdtempSync(join(tmpdir(), 'kgp-exp-'));
@@ -230,7 +232,7 @@ test('compare mode runs every method on the same task and seed', async () => {
   assert.ok(runs.length >= 2, `methods: ${runs.map((r) => r.method)}`);
   for (const r of runs) assert.equal(r.generation, 2, r.method);
   const tree = runs.find((r) => r.method === 'tree');
-  assert.equal(tree.statsCsv, kgpRunCsv('assets/experiments/obstacle_tree.json', 2));
+  assert.equal(tree.statsCsv, kgpRunCsv(START_HERE, 2));
   await page.waitForTimeout(300);
   await shot(page, 'web-compare.png');
   await page.evaluate(() => window.kgp.compare(false));

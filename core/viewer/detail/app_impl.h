@@ -12,6 +12,7 @@
 #include "core/base/json.h"
 #include "core/sim/controller.h"
 #include "core/viewer/app.h"
+#include "core/viewer/lesson.h"
 #include "core/viewer/results.h"
 #include "core/viewer/stats_columns.h"
 #include "core/viewer/world_view.h"
@@ -36,8 +37,26 @@ struct CompareRun {
   WorldView view;
 };
 
+/// A lesson whose card parsed: Host::lessons[files] with its card.
+struct LessonEntry {
+  std::string id;
+  LessonCard card;
+  std::size_t files = 0;
+};
+
+/// The one window a narrow display shows at a time (ORDER: kNarrowViewNames in panels.cpp).
+enum class NarrowView { kLesson, kWorld, kPlots, kProgram, kExperiment, kCount };
+/// Below this many text heights of width the display is narrow (App::Layout).
+inline constexpr float kNarrowEms = 62;
+/// The height of the row of view buttons on a narrow display.
+float NarrowViewsHeight();
+
 struct App::Impl {
   Host host;
+  std::vector<LessonEntry> lessons;
+  int lesson = -1;  // the lesson open (index into lessons), -1 when the run is not a lesson's
+  std::vector<std::string> presetLabels;  // each preset's experiment name, for menus
+  int loadedGenerations = 0;              // the experiment's generations when it was loaded
   WorldView view;
   WorldViewStyle style;
   StatsSeries series;
@@ -47,6 +66,8 @@ struct App::Impl {
   std::string fitnessText, appliedFitness;
   base::Diagnostics fitnessDiagnostics;
   bool fitnessCompiles = true;
+  bool showFitness = false;  // bring the Fitness function tab to the front in the next frame
+  bool fitnessLarge = false; // the editor is in its own large window
 
   // Experiment panel: the resolved experiment being edited; applied by a restart.
   base::Json draft;
@@ -59,6 +80,8 @@ struct App::Impl {
   bool resultsFocus = false;  // bring the Results window to the front in the next frame
   bool compare = false;
   std::vector<std::unique_ptr<CompareRun>> compareRuns;
+  std::size_t compareSelected = 0;  // the run the Program window shows
+  bool confirmLeaveCompare = false; // open the "leave compare mode?" question in the next frame
 
   // Timing (wall clock: budgets and read-outs only).
   double lastFrame = -1, fps = 0, stepCarry = 0;
@@ -70,7 +93,10 @@ struct App::Impl {
   bool renderedLast = true; // the previous frame was
   double rateWindowStart = -1, stepsPerSecond = 0;
   long long rateSteps = 0;
-  float layoutW = 0, layoutH = 0;  // display size the window layout was made for
+  float layoutW = 0, layoutH = 0, layoutEm = 0;  // display and text size the layout was made for
+  bool narrow = false;                 // one window at a time (a phone, large text)
+  NarrowView narrowView = NarrowView::kLesson;
+  float textScale = 1;                 // the text size the user chose (1 = 100 %)
   std::map<std::string, ImVec4> layout;  // window name -> x, y, width, height
   bool applyLayout = false;              // this frame places every window
 
@@ -92,6 +118,9 @@ bool BeginPanel(App::Impl& m, const char* name, bool* open = nullptr, ImGuiWindo
 ImU32 MethodColor(const std::string& method, int index);
 /// A "(?)" marker with `text` as its tooltip, on the same line as the previous item.
 void HelpMarker(const char* text);
+/// `text` wrapped at the window's edge, in the normal or (Caption) the disabled colour.
+void WrappedText(const std::string& text);
+void Caption(const std::string& text);
 /// The tooltip for an experiment key (e.g. "population"), or nullptr.
 const char* ExperimentKeyTooltip(const std::string& key);
 
