@@ -370,6 +370,7 @@
     applyDraft: () => call('kgp_apply_draft', 'number') === 1,
     discardDraft: () => call('kgp_discard_draft'),
     compareCsv: () => call('kgp_compare_csv', 'string'),
+    exportComparison: () => call('kgp_export_comparison'),
     // The text size (1, 1.25, 1.5 or 2: the viewer's text size control).
     setTextScale: (scale) => call('kgp_set_text_scale', null, ['number'], [scale]),
     // Opens a lesson by id (true if it opened); lessons() lists the ids in menu order.

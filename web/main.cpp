@@ -150,6 +150,7 @@ EMSCRIPTEN_KEEPALIVE int kgp_apply_draft() { Wake(); return gApp->ApplyDraft() ?
 EMSCRIPTEN_KEEPALIVE void kgp_discard_draft() { Wake(); gApp->DiscardDraft(); }
 EMSCRIPTEN_KEEPALIVE void kgp_set_text_scale(double scale) { Wake(); gApp->SetTextScale(static_cast<float>(scale)); }
 EMSCRIPTEN_KEEPALIVE const char* kgp_compare_csv() { return Reply(gApp->CompareCsv()); }
+EMSCRIPTEN_KEEPALIVE void kgp_export_comparison() { gApp->ExportComparison(); }
 // Opens a lesson by its id (#lesson=ID links): 1 if it opened.
 EMSCRIPTEN_KEEPALIVE int kgp_open_lesson(const char* id, int length) { Wake(); return gApp->OpenLesson(Text(id, length)) ? 1 : 0; }
 // The lessons' ids, in menu order: a JSON array.

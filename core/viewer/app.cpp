@@ -320,6 +320,10 @@ std::string App::CompareCsv() const {
   return csv;
 }
 
+void App::ExportComparison() {
+  if (impl_->compare && impl_->host.saveFile) viewer::ExportComparison(*this, *impl_);
+}
+
 std::string App::CompareStateJson() const {
   base::Json runs = base::Json::array();
   for (const auto& c : impl_->compareRuns) {

@@ -146,6 +146,9 @@ class App {
   /// Compare mode's statistics in one CSV: a method column, then stats.csv's columns (one row
   /// per method and generation; each method's rows are the bytes its own stats.csv holds).
   std::string CompareCsv() const;
+  /// What Export comparison does: offers comparison.csv (CompareCsv) and experiment.json
+  /// through Host::saveFile (nothing outside compare mode or without saveFile).
+  void ExportComparison();
   /// Opens "watch the best" with the current champion (after the first generation).
   void WatchBest();
   /// Replaces the fitness script of the running evolution (and of compare mode's runs). A

@@ -5,7 +5,7 @@
 // window at a time on a phone and with large text.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readdirSync } from 'node:fs';
+import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { SOURCE, openApp, useApp } from './harness.mjs';
 
@@ -124,6 +124,16 @@ test("compare mode's export holds each method's statistics and numbers its own p
     assert.equal(rows.length, 1, run.method);
     assert.ok(lines.includes(`${run.method},${rows[0]}`), `${run.method}'s row`);
   }
+  // Export comparison downloads the same CSV and the experiment.
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.evaluate(() => window.kgp.exportComparison());
+  for (let i = 0; i < 50 && downloads.length < 2; i++) await page.waitForTimeout(100);
+  const files = {};
+  for (const d of downloads) files[d.suggestedFilename()] = readFileSync(await d.path(), 'utf8');
+  assert.deepEqual(Object.keys(files).sort(), ['comparison.csv', 'experiment.json']);
+  assert.equal(files['comparison.csv'], csv);
+  assert.equal(JSON.parse(files['experiment.json']).name, 'Five methods, one task');
   assert.deepEqual(errors, []);
   await page.close();
 });
