@@ -17,15 +17,16 @@ void DrawLessonMenu(App& app, App::Impl& m) {
   if (m.lessons.empty()) return;
   const std::string current = m.lesson >= 0 ? std::to_string(m.lesson + 1) + ". " + m.lessons[m.lesson].card.title
                                             : std::string("(none: ") + app.Main().Document().name + ")";
-  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 3.5f);
-  if (ImGui::BeginCombo("lesson", current.c_str())) {
+  ImGui::SetNextItemWidth(-1);  // the whole width: lesson titles are long
+  if (ImGui::BeginCombo("##lesson", current.c_str())) {
     for (std::size_t i = 0; i < m.lessons.size(); ++i) {
       const std::string label = std::to_string(i + 1) + ". " + m.lessons[i].card.title;
       if (ImGui::Selectable(label.c_str(), static_cast<int>(i) == m.lesson)) app.OpenLesson(m.lessons[i].id);
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Each lesson is an experiment with a card: what to watch, what to try, what it shows.");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The lessons: each an experiment with a card of what to watch, what to try and what it shows.");
 }
 
 void DrawHeading(App& app, App::Impl& m) {
