@@ -1,7 +1,9 @@
 #include "core/viewer/lesson.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <string>
 
 namespace kgp::viewer {
 namespace {
