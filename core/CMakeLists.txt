@@ -13,6 +13,9 @@ file(GLOB KGP_CORE_SOURCES CONFIGURE_DEPENDS sim/*.cpp fitness/*.cpp gp/*.cpp ex
 add_library(kgp_core STATIC ${KGP_CORE_SOURCES})
 target_link_libraries(kgp_core PUBLIC kgp_base box2d)
 target_compile_options(kgp_core PRIVATE ${KGP_WARNINGS})
+# Eigen's vectorised kernels may add in another order than its scalar ones: off, so native and
+# WebAssembly networks (gp/nn_network.cpp) compute the same bits.
+target_compile_definitions(kgp_core PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)
 
 # The viewer: Dear ImGui windows over exp::Run; the shells supply the window and the backends.
 if(KGP_BUILD_VIEWER)

@@ -4,7 +4,7 @@
 #   1. a folder includes only the folders its layer may use (the table below);
 #   2. a header in a detail/ folder is included only from the folder that owns it (and tests);
 #   3. core/ includes no platform header: only the C++ standard library (no threads, clocks,
-#      files or streams), nlohmann/json and Box2D — and Dear ImGui in core/viewer and above.
+#      files or streams), nlohmann/json, Box2D and Eigen — and Dear ImGui in core/viewer and above.
 # usage: check_layers.sh ROOT     (exit 0: clean; 1: violations, one per line)
 set -u
 root=${1:?usage: check_layers.sh ROOT}
@@ -68,7 +68,7 @@ function check_quoted(file, line, layer, target,   target_layer, owner) {
 
 function check_angled(file, line, layer, target) {
   if (layer !~ /^core\//) return
-  if (target ~ /^(nlohmann|box2d)\//) return
+  if (target ~ /^(nlohmann|box2d|Eigen)\//) return
   if (target ~ /\// || target ~ /\.h$/) report(file ":" line ": includes <" target ">: a platform header in the portable core")
   else if (target ~ forbidden) report(file ":" line ": includes <" target ">: not in the core (threads, clocks, files and streams are the shells\x27)")
 }

@@ -61,6 +61,7 @@ if(KGP_BUILD_FUZZERS)
   add_library(kgp_fuzz_core STATIC ${KGP_CORE_FUZZED_SOURCES})
   target_include_directories(kgp_fuzz_core PUBLIC "${CMAKE_SOURCE_DIR}")
   target_link_libraries(kgp_fuzz_core PUBLIC kgp_header_deps box2d)
+  target_compile_definitions(kgp_fuzz_core PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MPL2_ONLY)  # as kgp_core
   target_compile_options(kgp_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
 endif()
 
