@@ -28,31 +28,33 @@ using RecurrentWeights = Eigen::Matrix<double, kNnOutputs, kNnOutputs>;
 // The units feeding the motors: the hidden layer, or the inputs when there is none.
 int MotorSources(const NnTopology& t) { return t.hidden > 0 ? t.hidden : t.inputs; }
 
+}  // namespace
+
 // The weight vector unpacked in NnWeightLayout's order.
-struct Unpacked {
+struct NnNetwork::Weights {
   HiddenWeights hidden = HiddenWeights::Zero();
   HiddenVector hiddenBias = HiddenVector::Zero();
   MotorWeights motor = MotorWeights::Zero();
   RecurrentWeights recurrent = RecurrentWeights::Zero();
   MotorVector motorBias = MotorVector::Zero();
+
+  Weights(const NnTopology& t, const std::vector<double>& w) {
+    std::size_t k = 0;
+    for (int h = 0; h < t.hidden; ++h) {
+      for (int i = 0; i < t.inputs; ++i) hidden(h, i) = w[k++];
+      if (t.biases) hiddenBias(h) = w[k++];
+    }
+    for (int m = 0; m < kNnOutputs; ++m) {
+      for (int s = 0; s < MotorSources(t); ++s) motor(m, s) = w[k++];
+      if (t.recurrent)
+        for (int r = 0; r < kNnOutputs; ++r) recurrent(m, r) = w[k++];
+      if (t.biases) motorBias(m) = w[k++];
+    }
+    KGP_ASSERT(k == w.size());
+  }
 };
 
-Unpacked Unpack(const NnTopology& t, const std::vector<double>& w) {
-  Unpacked u;
-  std::size_t k = 0;
-  for (int h = 0; h < t.hidden; ++h) {
-    for (int i = 0; i < t.inputs; ++i) u.hidden(h, i) = w[k++];
-    if (t.biases) u.hiddenBias(h) = w[k++];
-  }
-  for (int m = 0; m < kNnOutputs; ++m) {
-    for (int s = 0; s < MotorSources(t); ++s) u.motor(m, s) = w[k++];
-    if (t.recurrent)
-      for (int r = 0; r < kNnOutputs; ++r) u.recurrent(m, r) = w[k++];
-    if (t.biases) u.motorBias(m) = w[k++];
-  }
-  KGP_ASSERT(k == w.size());
-  return u;
-}
+namespace {
 
 template <typename Vector>
 Vector Squash(const Vector& v) {
@@ -95,13 +97,18 @@ double DeterministicTanh(double x) {
   return 1 - 2 / (base::Exp(2 * x) + 1);
 }
 
-NnNetwork::NnNetwork(const NnTopology& t, const std::vector<double>& weights) : topology_(t), weights_(weights) {
+NnNetwork::NnNetwork(const NnTopology& t, const std::vector<double>& weights) : topology_(t) {
   KGP_ASSERT(ValidTopology(t));
   KGP_ASSERT(static_cast<int>(weights.size()) == NnWeightCount(t));
+  weights_ = std::make_unique<const Weights>(t, weights);
 }
 
+NnNetwork::~NnNetwork() = default;
+NnNetwork::NnNetwork(NnNetwork&&) noexcept = default;
+NnNetwork& NnNetwork::operator=(NnNetwork&&) noexcept = default;
+
 std::array<double, kNnOutputs> NnNetwork::Step(const double* inputs) {
-  const Unpacked u = Unpack(topology_, weights_);
+  const Weights& u = *weights_;
   InputVector x = InputVector::Zero();
   for (int i = 0; i < topology_.inputs; ++i) x(i) = inputs[i];
   SourceVector sources = SourceVector::Zero();

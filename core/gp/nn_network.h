@@ -17,6 +17,7 @@
 #define KGP_GP_NN_NETWORK_H
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ class NnNetwork {
  public:
   /// `weights` has NnWeightCount(t) entries (programmer error otherwise); `t` is valid.
   NnNetwork(const NnTopology& t, const std::vector<double>& weights);
+  ~NnNetwork();
+  NnNetwork(NnNetwork&&) noexcept;
+  NnNetwork& operator=(NnNetwork&&) noexcept;
   /// One control step: `inputs` holds topology().inputs values; returns the motor units'
   /// outputs in (-1, 1) and keeps them as the recurrent state of the next step.
   std::array<double, kNnOutputs> Step(const double* inputs);
@@ -63,9 +67,9 @@ class NnNetwork {
   const NnTopology& Topology() const { return topology_; }
 
  private:
-  struct Weights;  // nn_network.cpp: the Eigen matrices
+  struct Weights;  // nn_network.cpp: the weights as Eigen matrices, unpacked once
   NnTopology topology_;
-  std::vector<double> weights_;
+  std::unique_ptr<const Weights> weights_;
   std::array<double, kNnOutputs> previous_ = {0, 0};
 };
 
